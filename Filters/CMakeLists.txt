@@ -1,0 +1,20 @@
+# Plain C++17 + Eigen numerics, no VTK headers: testable and benchmarkable alone.
+# An OBJECT library, so that it links into the VTK module without an export of its own.
+add_library(SurfaceTrackingCore OBJECT
+  Core/Curvature.cxx
+  Core/Fairing.cxx
+  Core/GridField.cxx
+  Core/MeshTracker.cxx
+  Core/Velocity.cxx)
+set_target_properties(SurfaceTrackingCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(SurfaceTrackingCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
+target_link_libraries(SurfaceTrackingCore PUBLIC Eigen3::Eigen)
+
+vtk_module_add_module(SurfaceTracking::Filters
+  CLASSES
+    vtkMetaballField
+    vtkPaperSceneSource
+    vtkSurfaceTracker)
+vtk_module_sources(SurfaceTracking::Filters PRIVATE $<TARGET_OBJECTS:SurfaceTrackingCore>)
+vtk_module_include(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
+vtk_module_link(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:Eigen3::Eigen>")

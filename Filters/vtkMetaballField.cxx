@@ -1,0 +1,3 @@
+#include "vtkMetaballField.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkMetaballField);

@@ -1,0 +1,3 @@
+#include "vtkPaperSceneSource.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkPaperSceneSource);

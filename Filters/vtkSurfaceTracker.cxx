@@ -1,0 +1,3 @@
+#include "vtkSurfaceTracker.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkSurfaceTracker);
