@@ -1,1 +1,174 @@
-// placeholder
+#include "MeshTracker.h"
+
+#include <cmath>
+
+namespace surftrack
+{
+namespace
+{
+// Longest Newton step: a few grid cells, so that a bad gradient cannot throw a vertex far.
+double MaxProjectionStep(const GridField& f)
+{
+  return 4.0 * f.MeanSpacing();
+}
+
+FairingOptions ResolvedFairing(const TrackerOptions& options, const GridField& f)
+{
+  FairingOptions fo = options.fairing;
+  fo.maxProjectionStep = MaxProjectionStep(f);
+  fo.projectionTolerance = std::min(fo.projectionTolerance, 1e-9 * f.MeanSpacing());
+  return fo;
+}
+}
+
+void MeshTracker::SetMesh(std::vector<Vec3> points, std::vector<std::array<int, 3>> triangles)
+{
+  this->X = std::move(points);
+  this->Tris = std::move(triangles);
+  const size_t n = this->X.size();
+  this->V.assign(n, Vec3::Zero());
+  this->Res.assign(n, 0.0);
+  this->Det.assign(n, 0.0);
+  this->FairDisp.assign(n, 0.0);
+  this->Stat.assign(n, VertexStatus::Tracked);
+  this->Ring = BuildRings(this->X, this->Tris);
+}
+
+void MeshTracker::ProjectOntoSurface(const GridField& field, double iso,
+  const TrackerOptions& options, const ParallelFor& parallelFor)
+{
+  const double maxStep = MaxProjectionStep(field);
+  const double tol = 1e-9 * field.MeanSpacing();
+  // A mesh far off the surface needs many capped steps: allow enough to cross the grid.
+  const auto& d = field.Dimensions();
+  const int iterations = std::max(d[0], std::max(d[1], d[2])) + options.fairing.projectionIterations;
+  parallelFor(this->X.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      Vec3 x = this->X[i];
+      const ProjectionResult r = ProjectOntoLevelSet(field, iso, x, iterations, tol, maxStep);
+      if (r == ProjectionResult::OutsideGrid)
+      {
+        this->Stat[i] = VertexStatus::OutsideGrid;
+      }
+      else if (r == ProjectionResult::Degenerate)
+      {
+        this->Stat[i] = VertexStatus::Degenerate;
+      }
+      else
+      {
+        this->X[i] = x;
+        this->Stat[i] = VertexStatus::Tracked;
+      }
+    }
+  });
+  this->Ring = BuildRings(this->X, this->Tris);
+}
+
+bool MeshTracker::Sample(const GridField& f0, const GridField& f1, double dt, double a,
+  const Vec3& x, FieldSample& s)
+{
+  Jet j0, j1;
+  if (!f0.Evaluate(x, 3, j0) || !f1.Evaluate(x, 3, j1))
+  {
+    return false;
+  }
+  const double b = 1.0 - a;
+  s.jet.f = b * j0.f + a * j1.f;
+  s.jet.g = b * j0.g + a * j1.g;
+  s.jet.H = b * j0.H + a * j1.H;
+  for (int k = 0; k < 10; ++k)
+  {
+    s.jet.third[k] = b * j0.third[k] + a * j1.third[k];
+  }
+  const double rate = 1.0 / dt;
+  s.ft = rate * (j1.f - j0.f);
+  s.gt = rate * (j1.g - j0.g);
+  s.Ht = rate * (j1.H - j0.H);
+  return true;
+}
+
+void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, double iso,
+  const TrackerOptions& options, const ParallelFor& parallelFor)
+{
+  const double maxStep = MaxProjectionStep(f1);
+  const FairingOptions fairing = ResolvedFairing(options, f1);
+  parallelFor(this->X.size(), [&](std::size_t begin, std::size_t end) {
+    FieldSample s;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      this->V[i] = Vec3::Zero();
+      this->Res[i] = 0.0;
+      this->Det[i] = 0.0;
+      this->FairDisp[i] = 0.0;
+      if (this->Stat[i] == VertexStatus::OutsideGrid)
+      {
+        continue;
+      }
+      const Vec3 x0 = this->X[i];
+      if (!Sample(f0, f1, dt, 0.0, x0, s))
+      {
+        this->Stat[i] = VertexStatus::OutsideGrid;
+        continue;
+      }
+      const VelocityResult r0 = SolveVelocity(s, options.velocity);
+      const Vec3 xh = x0 + 0.5 * dt * r0.v;
+      if (!r0.valid)
+      {
+        this->Stat[i] = VertexStatus::Degenerate;
+        continue;
+      }
+      if (!Sample(f0, f1, dt, 0.5, xh, s))
+      {
+        this->Stat[i] = VertexStatus::OutsideGrid;
+        continue;
+      }
+      const VelocityResult rh = SolveVelocity(s, options.velocity);
+      if (!rh.valid)
+      {
+        this->Stat[i] = VertexStatus::Degenerate;
+        continue;
+      }
+      Vec3 x1 = x0 + dt * rh.v;
+      const ProjectionResult pr = ProjectOntoLevelSet(f1, iso, x1,
+        options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
+      if (pr == ProjectionResult::OutsideGrid)
+      {
+        this->Stat[i] = VertexStatus::OutsideGrid;
+        continue;
+      }
+      if (pr == ProjectionResult::Degenerate)
+      {
+        this->Stat[i] = VertexStatus::Degenerate;
+        continue;
+      }
+      this->X[i] = x1;
+      this->V[i] = rh.v;
+      this->Res[i] = rh.residual;
+      this->Det[i] = rh.determinacy;
+      this->Stat[i] = (rh.rank == 3) ? VertexStatus::Tracked : VertexStatus::Undetermined;
+    }
+  });
+
+  if (fairing.iterations <= 0 || !(options.fairingStiffness > 0.0))
+  {
+    return;
+  }
+  std::vector<double> strength(this->X.size());
+  for (size_t i = 0; i < strength.size(); ++i)
+  {
+    const bool moving =
+      this->Stat[i] != VertexStatus::OutsideGrid && this->Stat[i] != VertexStatus::Degenerate;
+    const double s = options.adaptiveStiffness
+      ? options.fairingStiffness * (1.0 - std::clamp(this->Det[i], 0.0, 1.0))
+      : options.fairingStiffness;
+    strength[i] = moving ? s : 0.0;
+  }
+  const std::vector<Vec3> before = this->X;
+  FairMesh(f1, iso, this->Ring, strength, fairing, this->X, parallelFor);
+  for (size_t i = 0; i < this->X.size(); ++i)
+  {
+    this->FairDisp[i] = (this->X[i] - before[i]).norm();
+  }
+}
+}

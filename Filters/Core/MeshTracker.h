@@ -1,0 +1,86 @@
+// SurfaceTracking core: a triangle mesh carried through a time series of fields.
+//
+// One step from frame f0 (time t0) to frame f1 (t1 = t0 + dt), per vertex:
+//  - the field between frames is the linear interpolation f(x, t0 + a dt) = (1-a) f0 + a f1, so
+//    its time derivatives are the frame differences (f1 - f0)/dt (second-order accurate at the
+//    midpoint a = 1/2, METHOD-NOTES "Derivatives from a grid");
+//  - explicit midpoint rule: v0 = v(x0, a=0), xh = x0 + dt/2 v0, vh = v(xh, a=1/2),
+//    x1 = x0 + dt vh;
+//  - Newton projection of x1 onto f1 = iso (paper Eq. 12);
+// then fairing of the whole mesh on f1 (paper Sec. 3.4, Fairing.h).
+// A vertex whose stencil leaves the grid stops where it was (status OutsideGrid, for good); one
+// with a zero or non-finite gradient stops for the step (status Degenerate).
+#ifndef SurfaceTracking_MeshTracker_h
+#define SurfaceTracking_MeshTracker_h
+
+#include "Fairing.h"
+#include "Velocity.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace surftrack
+{
+enum class VertexStatus : std::uint8_t
+{
+  Tracked = 0,     ///< moved with a velocity of full rank
+  OutsideGrid = 1, ///< left the grid (stopped for good)
+  Degenerate = 2,  ///< zero or non-finite gradient or field value (stopped for this step)
+  Undetermined = 3 ///< moved, but part of the tangential velocity was not determined
+};
+
+struct TrackerOptions
+{
+  VelocityOptions velocity;
+  FairingOptions fairing;
+  /// Fraction of the way to the spring equilibrium per fairing iteration, in [0, 1].
+  double fairingStiffness = 0.5;
+  /// When true, each vertex's fairing strength is stiffness * (1 - Determinacy): well-determined
+  /// vertices are held, poorly determined ones follow their neighbours (paper's future work).
+  bool adaptiveStiffness = false;
+};
+
+class MeshTracker
+{
+public:
+  /// Set the mesh: #V points and #F triangles (indices in [0, #V)). Resets all state; the
+  /// rest lengths for fairing are taken at the next ProjectOntoSurface().
+  void SetMesh(std::vector<Vec3> points, std::vector<std::array<int, 3>> triangles);
+
+  /// Move every vertex onto f = iso (Newton), flag failures, and take the edge lengths of the
+  /// projected mesh as the fairing rest lengths.
+  void ProjectOntoSurface(const GridField& field, double iso, const TrackerOptions& options,
+    const ParallelFor& parallelFor = SerialFor);
+
+  /// Advance from f0 (time t0) to f1 (t0 + dt), dt > 0, the two grids of equal geometry.
+  void Step(const GridField& f0, const GridField& f1, double dt, double iso,
+    const TrackerOptions& options, const ParallelFor& parallelFor = SerialFor);
+
+  /// The field's sample at x between two frames: the jet interpolated at a in [0,1], time
+  /// derivatives from the frame difference. False when x is outside the grid.
+  static bool Sample(const GridField& f0, const GridField& f1, double dt, double a,
+    const Vec3& x, FieldSample& sample);
+
+  ///@{ Per-vertex state (#V each).
+  const std::vector<Vec3>& Points() const { return this->X; }
+  const std::vector<Vec3>& Velocity() const { return this->V; }
+  const std::vector<double>& Residual() const { return this->Res; }
+  const std::vector<double>& Determinacy() const { return this->Det; }
+  const std::vector<double>& FairingDisplacement() const { return this->FairDisp; }
+  const std::vector<VertexStatus>& Status() const { return this->Stat; }
+  ///@}
+  const std::vector<std::array<int, 3>>& Triangles() const { return this->Tris; }
+  const MeshRings& Rings() const { return this->Ring; }
+
+private:
+  std::vector<Vec3> X;
+  std::vector<std::array<int, 3>> Tris;
+  MeshRings Ring;
+  std::vector<Vec3> V;
+  std::vector<double> Res, Det, FairDisp;
+  std::vector<VertexStatus> Stat;
+};
+}
+
+#endif
