@@ -13,6 +13,7 @@
 #define SurfaceTracking_GridField_h
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <vector>
