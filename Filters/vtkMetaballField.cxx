@@ -339,7 +339,8 @@ int vtkMetaballField::RequestData(
       extent, arrays[0], arrays[1], skipped);
     if (skipped.BadPosition > 0)
     {
-      vtkWarningMacro("Skipped " << skipped.BadPosition << " particle(s) with a non-finite position.");
+      vtkWarningMacro(
+        "Skipped " << skipped.BadPosition << " particle(s) with a non-finite position.");
     }
     if (skipped.BadRadius > 0)
     {
