@@ -1,3 +1,600 @@
 #include "vtkSurfaceTracker.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix3x3.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTrivialProducer.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "MeshTracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace
+{
+using surftrack::GridField;
+using surftrack::Vec3;
+
+// Runs the core's parallel loops on vtkSMPTools.
+void SMPFor(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) {
+    body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
+  });
+}
+
+// Copies component 0 of any numeric array into doubles; counts non-finite values.
+struct CopyToDouble
+{
+  std::vector<double>& Out;
+  vtkIdType NonFinite = 0;
+  template <typename ArrayT>
+  void operator()(ArrayT* array)
+  {
+    const auto range = vtk::DataArrayTupleRange(array);
+    this->Out.resize(range.size());
+    vtkIdType bad = 0;
+    vtkIdType i = 0;
+    for (const auto tuple : range)
+    {
+      const double v = static_cast<double>(tuple[0]);
+      bad += std::isfinite(v) ? 0 : 1;
+      this->Out[i++] = v;
+    }
+    this->NonFinite = bad;
+  }
+};
+
+// Largest algorithm modification time upstream of (and including) alg.
+vtkMTimeType UpstreamMTime(vtkAlgorithm* alg)
+{
+  if (!alg)
+  {
+    return 0;
+  }
+  vtkMTimeType m = alg->GetMTime();
+  for (int port = 0; port < alg->GetNumberOfInputPorts(); ++port)
+  {
+    for (int c = 0; c < alg->GetNumberOfInputConnections(port); ++c)
+    {
+      m = std::max(m, UpstreamMTime(alg->GetInputAlgorithm(port, c)));
+    }
+  }
+  return m;
+}
+}
+
+struct vtkSurfaceTracker::Internals
+{
+  std::vector<double> TimeSteps; // of the field input; empty when it is not temporal
+  int StartIndex = 0;
+  int TargetIndex = 0;    // frame the current request ends at
+  int RequestedIndex = 0; // frame asked of the input in this pass
+  bool Continuing = false;
+  vtkMTimeType CacheKey = 0;
+
+  GridField Frame;               // the field at CachedIndex
+  surftrack::MeshTracker Tracker; // the mesh at CachedIndex
+  vtkSmartPointer<vtkPolyData> Structure; // initial mesh: cells and input arrays
+  std::vector<Vec3> InputPoints;          // positions as given, for Displacement
+  double TrackedTime = 0.0;
+  double LengthScale = 1.0; // bounding-box diagonal of the initial mesh: caps the row scaling
+  bool Stopped = false; // tracking cannot go on (bad frame); the mesh stays where it is
+
+  double TimeOf(int index) const { return this->TimeSteps.empty() ? 0.0 : this->TimeSteps[index]; }
+  int LastIndex() const { return std::max(0, static_cast<int>(this->TimeSteps.size()) - 1); }
+};
+
 vtkStandardNewMacro(vtkSurfaceTracker);
+
+//------------------------------------------------------------------------------
+vtkSurfaceTracker::vtkSurfaceTracker()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkSurfaceTracker::~vtkSurfaceTracker() = default;
+
+//------------------------------------------------------------------------------
+void vtkSurfaceTracker::SetSurfaceConnection(vtkAlgorithmOutput* output)
+{
+  this->SetInputConnection(1, output);
+}
+
+void vtkSurfaceTracker::SetSurfaceData(vtkDataObject* surface)
+{
+  this->SetInputDataInternal(1, surface);
+}
+
+void vtkSurfaceTracker::ResetCache()
+{
+  this->CachedIndex = -1;
+  this->Internal->Continuing = false;
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+int vtkSurfaceTracker::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  }
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkSurfaceTracker::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  Internals& in = *this->Internal;
+  in.TimeSteps.clear();
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
+  {
+    const int n = inInfo->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    const double* t = inInfo->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+    in.TimeSteps.assign(t, t + n);
+  }
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  if (in.TimeSteps.empty())
+  {
+    in.StartIndex = 0;
+    return 1;
+  }
+  // First time step at or after StartTime (the last one if StartTime is beyond them all).
+  in.StartIndex = in.LastIndex();
+  for (int k = 0; k < static_cast<int>(in.TimeSteps.size()); ++k)
+  {
+    if (in.TimeSteps[k] >= this->StartTime)
+    {
+      in.StartIndex = k;
+      break;
+    }
+  }
+  const std::vector<double> steps(in.TimeSteps.begin() + in.StartIndex, in.TimeSteps.end());
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(),
+    static_cast<int>(steps.size()));
+  const double range[2] = { steps.front(), steps.back() };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkSurfaceTracker::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Internals& in = *this->Internal;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+
+  if (!in.Continuing)
+  {
+    // A new request: where does it end, and is the cache still good?
+    const vtkMTimeType key = std::max(this->GetMTime(),
+      std::max(UpstreamMTime(this->GetInputAlgorithm(0, 0)),
+        this->GetNumberOfInputConnections(1) ? UpstreamMTime(this->GetInputAlgorithm(1, 0)) : 0));
+    if (key != in.CacheKey)
+    {
+      this->CachedIndex = -1;
+      in.CacheKey = key;
+    }
+    in.TargetIndex = in.StartIndex;
+    if (!in.TimeSteps.empty() && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      const double t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+      // The last time step at or before t (with a little slack for round-off).
+      const double slack = 1e-9 * (std::abs(t) + 1.0);
+      for (int k = in.StartIndex; k <= in.LastIndex() && in.TimeSteps[k] <= t + slack; ++k)
+      {
+        in.TargetIndex = k;
+      }
+    }
+    if (this->CachedIndex > in.TargetIndex)
+    {
+      this->CachedIndex = -1;
+    }
+  }
+
+  if (this->CachedIndex < 0)
+  {
+    in.RequestedIndex = in.StartIndex;
+  }
+  else if (this->CachedIndex < in.TargetIndex && !in.Stopped)
+  {
+    in.RequestedIndex = this->CachedIndex + 1;
+  }
+  else
+  {
+    in.RequestedIndex = this->CachedIndex;
+  }
+  if (!in.TimeSteps.empty())
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), in.TimeOf(in.RequestedIndex));
+    if (this->GetNumberOfInputConnections(1))
+    {
+      inputVector[1]->GetInformationObject(0)->Set(
+        vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), in.TimeOf(in.StartIndex));
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// The field of one frame, or an empty field with an error message.
+GridField FrameField(vtkImageData* image, vtkDataArray* scalars, std::string& error,
+  vtkIdType& nonFinite)
+{
+  nonFinite = 0;
+  if (!image || !scalars)
+  {
+    error = "the field input has no point scalars to track (set the array with "
+            "SetInputArrayToProcess, or make one active)";
+    return {};
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    error = std::string("the field array '") + (scalars->GetName() ? scalars->GetName() : "") +
+      "' has " + std::to_string(scalars->GetNumberOfComponents()) + " components; it needs 1";
+    return {};
+  }
+  vtkMatrix3x3* dir = image->GetDirectionMatrix();
+  if (dir && !dir->IsIdentity())
+  {
+    error = "oriented images (non-identity direction matrix) are not supported";
+    return {};
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  for (int a = 0; a < 3; ++a)
+  {
+    if (dims[a] < surftrack::StencilSize)
+    {
+      error = "the field grid needs at least 6 points along each axis";
+      return {};
+    }
+  }
+  std::vector<double> values;
+  CopyToDouble copy{ values };
+  if (!vtkArrayDispatch::Dispatch::Execute(scalars, copy))
+  {
+    copy(scalars);
+  }
+  nonFinite = copy.NonFinite;
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  const int* ext = image->GetExtent();
+  Vec3 o(origin[0] + ext[0] * spacing[0], origin[1] + ext[2] * spacing[1],
+    origin[2] + ext[4] * spacing[2]);
+  if (!(spacing[0] > 0 && spacing[1] > 0 && spacing[2] > 0))
+  {
+    error = "the field grid needs positive spacing";
+    return {};
+  }
+  return GridField({ dims[0], dims[1], dims[2] }, o, Vec3(spacing[0], spacing[1], spacing[2]),
+    std::move(values));
+}
+
+// Triangles of a polydata (after triangulation); false with a message if there are none.
+bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
+  std::vector<std::array<int, 3>>& triangles)
+{
+  const vtkIdType np = mesh->GetNumberOfPoints();
+  points.resize(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    points[i] = Vec3(p[0], p[1], p[2]);
+  }
+  triangles.clear();
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    if (npts == 3)
+    {
+      triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]),
+        static_cast<int>(ids[2]) });
+    }
+  }
+  return !triangles.empty();
+}
+
+// Adds a double point array of n tuples.
+vtkDoubleArray* AddArray(vtkPointData* pd, const char* name, int components, vtkIdType n)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(n);
+  pd->AddArray(a);
+  return a;
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkSurfaceTracker::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  Internals& in = *this->Internal;
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
+  vtkPolyData* surface = this->GetNumberOfInputConnections(1) ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
+
+  auto finish = [&]() {
+    in.Continuing = false;
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+  };
+  auto fail = [&](const std::string& message) {
+    vtkErrorMacro(<< message);
+    this->CachedIndex = -1;
+    in.CacheKey = 0; // try again on the next request
+    finish();
+    output->Initialize();
+    return 0;
+  };
+
+  vtkDataArray* scalars = image ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
+  std::string error;
+  vtkIdType nonFinite = 0;
+  GridField frame = FrameField(image, scalars, error, nonFinite);
+  if (frame.Empty())
+  {
+    return fail(error.empty() ? "no field input" : error);
+  }
+  if (nonFinite > 0)
+  {
+    vtkWarningMacro(<< nonFinite << " non-finite field values at time " << in.TimeOf(in.RequestedIndex)
+                    << "; vertices whose stencil touches them stop (Status DEGENERATE)");
+  }
+
+  surftrack::TrackerOptions options;
+  options.velocity.method = static_cast<surftrack::VelocityMethod>(this->VelocityMethod);
+  options.velocity.formula = static_cast<surftrack::CurvatureFormula>(this->CurvatureFormula);
+  options.velocity.levelSetWeight = this->LevelSetWeight;
+  options.velocity.totalVelocityWeight = this->TotalVelocityWeight;
+  options.velocity.curvatureWeight = this->CurvatureWeight;
+  options.velocity.singularValueThreshold = this->SingularValueThreshold;
+  options.fairing.iterations = this->FairingIterations;
+  options.fairing.projectionIterations = this->ProjectionIterations;
+  options.velocity.maxLengthScale = in.LengthScale;
+  options.fairingStiffness = this->FairingStiffness;
+  options.adaptiveStiffness = this->AdaptiveStiffness;
+
+  if (this->CachedIndex < 0)
+  {
+    // Start: the initial mesh, projected onto the surface of the start frame.
+    vtkSmartPointer<vtkPolyData> mesh;
+    if (surface)
+    {
+      if (surface->GetNumberOfPoints() == 0 || surface->GetNumberOfCells() == 0)
+      {
+        vtkWarningMacro("the surface input is empty: the output is empty");
+        finish();
+        output->Initialize();
+        return 1;
+      }
+      const bool onlyTriangles = surface->GetNumberOfVerts() == 0 && surface->GetNumberOfLines() == 0 &&
+        surface->GetNumberOfStrips() == 0 && surface->GetPolys()->IsHomogeneous() == 3;
+      if (onlyTriangles)
+      {
+        mesh = surface;
+      }
+      else
+      {
+        if (surface->GetNumberOfVerts() || surface->GetNumberOfLines())
+        {
+          vtkWarningMacro("the surface input has vertex or line cells: they are dropped");
+        }
+        if (surface->GetNumberOfStrips() || surface->GetPolys()->IsHomogeneous() != 3)
+        {
+          vtkWarningMacro("the surface input has polygons or strips: they are triangulated");
+        }
+        vtkNew<vtkTriangleFilter> tri;
+        tri->SetInputData(surface);
+        tri->PassVertsOff();
+        tri->PassLinesOff();
+        tri->Update();
+        mesh = tri->GetOutput();
+      }
+    }
+    else
+    {
+      vtkNew<vtkImageData> copy;
+      copy->ShallowCopy(image);
+      vtkNew<vtkFlyingEdges3D> contour;
+      contour->SetInputData(copy);
+      contour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, scalars->GetName());
+      contour->SetValue(0, this->IsoValue);
+      contour->ComputeNormalsOff();
+      contour->ComputeGradientsOff();
+      contour->ComputeScalarsOff();
+      contour->Update();
+      mesh = contour->GetOutput();
+    }
+    std::vector<Vec3> points;
+    std::vector<std::array<int, 3>> triangles;
+    if (!TriangleMesh(mesh, points, triangles))
+    {
+      vtkWarningMacro(<< (surface ? "the surface input has no triangles"
+                                  : "the first frame has no surface at the iso value")
+                      << ": the output is empty");
+      finish();
+      output->Initialize();
+      return 1;
+    }
+    in.Structure = vtkSmartPointer<vtkPolyData>::New();
+    in.Structure->CopyStructure(mesh);
+    in.Structure->GetPointData()->PassData(mesh->GetPointData());
+    in.Structure->GetCellData()->PassData(mesh->GetCellData());
+    in.InputPoints = points;
+    in.LengthScale = std::max(mesh->GetLength(), frame.MeanSpacing());
+    options.velocity.maxLengthScale = in.LengthScale;
+    in.Tracker.SetMesh(std::move(points), std::move(triangles));
+    in.Tracker.ProjectOntoSurface(frame, this->IsoValue, options, SMPFor);
+    in.Frame = std::move(frame);
+    in.Stopped = false;
+    this->CachedIndex = in.RequestedIndex;
+    in.TrackedTime = in.TimeOf(this->CachedIndex);
+    if (in.TimeSteps.size() < 2)
+    {
+      vtkWarningMacro("the field has a single time step: the output is the initial mesh");
+    }
+  }
+  else if (in.RequestedIndex == this->CachedIndex + 1)
+  {
+    const double dt = in.TimeOf(in.RequestedIndex) - in.TimeOf(this->CachedIndex);
+    if (!frame.SameGeometry(in.Frame))
+    {
+      vtkErrorMacro(<< "the frame at time " << in.TimeOf(in.RequestedIndex)
+                    << " has a grid (dimensions, origin or spacing) different from the previous "
+                       "frame: tracking stops at time "
+                    << in.TrackedTime);
+      in.Stopped = true;
+    }
+    else if (!(dt > 0.0))
+    {
+      vtkErrorMacro(<< "time steps must increase (" << in.TimeOf(this->CachedIndex) << " then "
+                    << in.TimeOf(in.RequestedIndex) << "): tracking stops at time " << in.TrackedTime);
+      in.Stopped = true;
+    }
+    else
+    {
+      in.Tracker.Step(in.Frame, frame, dt, this->IsoValue, options, SMPFor);
+      in.Frame = std::move(frame);
+      this->CachedIndex = in.RequestedIndex;
+      in.TrackedTime = in.TimeOf(this->CachedIndex);
+    }
+  }
+
+  const int total = std::max(1, in.TargetIndex - in.StartIndex);
+  this->UpdateProgress(static_cast<double>(this->CachedIndex - in.StartIndex) / total);
+  if (this->CachedIndex < in.TargetIndex && !in.Stopped && !this->GetAbortExecute())
+  {
+    in.Continuing = true;
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return 1;
+  }
+  finish();
+
+  // The output: the initial structure and arrays, at the tracked positions, with our arrays.
+  const auto& X = in.Tracker.Points();
+  const vtkIdType n = static_cast<vtkIdType>(X.size());
+  output->CopyStructure(in.Structure);
+  output->GetPointData()->PassData(in.Structure->GetPointData());
+  output->GetCellData()->PassData(in.Structure->GetCellData());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    points->SetPoint(i, X[i].data());
+  }
+  output->SetPoints(points);
+
+  vtkPointData* pd = output->GetPointData();
+  vtkDoubleArray* velocity = AddArray(pd, "Velocity", 3, n);
+  vtkDoubleArray* normalSpeed = AddArray(pd, "NormalSpeed", 1, n);
+  vtkDoubleArray* residual = AddArray(pd, "Residual", 1, n);
+  vtkDoubleArray* determinacy = AddArray(pd, "Determinacy", 1, n);
+  vtkDoubleArray* distance = AddArray(pd, "SurfaceDistance", 1, n);
+  vtkDoubleArray* fairing = AddArray(pd, "FairingDisplacement", 1, n);
+  vtkDoubleArray* displacement = AddArray(pd, "Displacement", 3, n);
+  vtkNew<vtkUnsignedCharArray> status;
+  status->SetName("Status");
+  status->SetNumberOfTuples(n);
+  pd->AddArray(status);
+
+  const auto& V = in.Tracker.Velocity();
+  const auto& S = in.Tracker.Status();
+  const GridField& field = in.Frame;
+  const double iso = this->IsoValue;
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    surftrack::Jet jet;
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      double nspeed = 0.0, dist = 0.0;
+      if (field.Evaluate(X[i], 1, jet))
+      {
+        const double gnorm = jet.g.norm();
+        if (gnorm > 0.0 && std::isfinite(gnorm) && std::isfinite(jet.f))
+        {
+          nspeed = -V[i].dot(jet.g) / gnorm; // outward = -grad f / |grad f|
+          dist = (jet.f - iso) / gnorm;
+        }
+      }
+      const Vec3 d = X[i] - in.InputPoints[i];
+      velocity->SetTypedTuple(i, V[i].data());
+      displacement->SetTypedTuple(i, d.data());
+      normalSpeed->SetValue(i, nspeed);
+      distance->SetValue(i, dist);
+      residual->SetValue(i, in.Tracker.Residual()[i]);
+      determinacy->SetValue(i, in.Tracker.Determinacy()[i]);
+      fairing->SetValue(i, in.Tracker.FairingDisplacement()[i]);
+      status->SetValue(i, static_cast<unsigned char>(S[i]));
+    }
+  });
+
+  vtkNew<vtkDoubleArray> tracked;
+  tracked->SetName("TrackedTime");
+  tracked->InsertNextValue(in.TrackedTime);
+  output->GetFieldData()->AddArray(tracked);
+  if (outputVector->GetInformationObject(0)->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
+      outputVector->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkSurfaceTracker::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "IsoValue: " << this->IsoValue << "\n";
+  os << indent << "VelocityMethod: " << this->VelocityMethod << "\n";
+  os << indent << "CurvatureFormula: " << this->CurvatureFormula << "\n";
+  os << indent << "LevelSetWeight: " << this->LevelSetWeight << "\n";
+  os << indent << "TotalVelocityWeight: " << this->TotalVelocityWeight << "\n";
+  os << indent << "CurvatureWeight: " << this->CurvatureWeight << "\n";
+  os << indent << "SingularValueThreshold: " << this->SingularValueThreshold << "\n";
+  os << indent << "FairingIterations: " << this->FairingIterations << "\n";
+  os << indent << "FairingStiffness: " << this->FairingStiffness << "\n";
+  os << indent << "AdaptiveStiffness: " << this->AdaptiveStiffness << "\n";
+  os << indent << "ProjectionIterations: " << this->ProjectionIterations << "\n";
+  os << indent << "StartTime: " << this->StartTime << "\n";
+  os << indent << "CachedTimeIndex: " << this->CachedIndex << "\n";
+}

@@ -1,17 +1,213 @@
+/**
+ * @class   vtkSurfaceTracker
+ * @brief   carry a triangle mesh through a time series of implicit fields by the surface's own
+ *          motion, tangential part included
+ *
+ * vtkSurfaceTracker takes a time series of implicit fields f(x, t) (input port 0: vtkImageData
+ * with point scalars, normally temporal, i.e. with TIME_STEPS) and a triangle mesh of the surface
+ * f = IsoValue at the start time (input port 1, optional: when nothing is connected, the first
+ * frame is contoured with vtkFlyingEdges3D). It computes each vertex's surface velocity from the
+ * field alone (no velocity field is needed), advects the mesh from frame to frame, fairs it, and
+ * outputs the mesh at the requested time with the same points (ids and order) and cells, so that
+ * every point and cell array of the input mesh (colours, texture coordinates, labels) rides along
+ * with the material.
+ *
+ * Each step between frames n and n+1, for every vertex (vtkSMPTools threads):
+ *  1. Derivatives: value, gradient, Hessian and third derivatives of f by tensor-product
+ *     degree-5 Lagrange stencils on the grid, evaluated at the vertex only (cost grows with the
+ *     mesh, not the grid); time derivatives of f, grad f and the Hessian from the two frames.
+ *  2. Velocity: the paper's 6 conditions (level set, total velocity, curvature invariance of K
+ *     and H), each linear in v, scaled to velocity units and weighted, solved as a 6x3 linear
+ *     least-squares problem by SVD (rank-deficiency safe). VelocityMethod picks the rows.
+ *  3. Time stepping: explicit midpoint rule, then Newton projection onto the surface of frame n+1
+ *     (paper Eq. 12).
+ *  4. Fairing (paper Sec. 3.4): FairingIterations passes of one-ring springs with the initial edge
+ *     lengths in the tangent plane, each followed by projection.
+ *
+ * Time: UpdateTimeStep(t) gives the mesh advected from StartTime through every frame up to the
+ * last time step <= t (the filter asks its input for each frame in turn with CONTINUE_EXECUTING).
+ * The state is kept: a later request continues from the cached step; an earlier one, a change of
+ * an input or of a parameter, or ResetCache() starts again from StartTime.
+ *
+ * Output point arrays (added to every array of the input mesh): Velocity (3), NormalSpeed (along
+ * the outward normal -grad f/|grad f|, i.e. fields larger inside, as metaballs and densities),
+ * Residual (least-squares residual, velocity units), Determinacy (sigma_min/sigma_max of the
+ * weighted system, in [0,1]), SurfaceDistance ((f - iso)/|grad f| at the output position),
+ * FairingDisplacement (length moved by fairing in the last step), Displacement (3, from the input
+ * position), Status (unsigned char, see VertexStatus). Field data: TrackedTime.
+ *
+ * Reference: "Surface velocity by curvature invariance for mesh-based surface tracking" (2013),
+ * extending J. Stam and R. Schmidt, "On the velocity of an implicit surface", ACM TOG 30(3), 2011.
+ *
+ * @warning Vertices whose derivative stencil leaves the grid stop where they are (Status
+ * OUTSIDE_GRID); vertices with a zero or non-finite gradient stop for the step (DEGENERATE). The
+ * tangential motion of a sphere turning about its centre, or of a plane sliding in itself, is
+ * invisible in f: there only fairing moves the vertices (Determinacy shows where). Topology
+ * changes are not handled. Oriented images (non-identity direction matrix) are rejected.
+ *
+ * @sa vtkMetaballField vtkPaperSceneSource vtkFlyingEdges3D
+ */
 #ifndef vtkSurfaceTracker_h
 #define vtkSurfaceTracker_h
-#include "SurfaceTrackingFiltersModule.h"
+
+#include "SurfaceTrackingFiltersModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // For std::unique_ptr
+
 class SURFACETRACKINGFILTERS_EXPORT vtkSurfaceTracker : public vtkPolyDataAlgorithm
 {
 public:
   static vtkSurfaceTracker* New();
   vtkTypeMacro(vtkSurfaceTracker, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum VelocityMethods
+  {
+    NORMAL_VELOCITY = 0,     ///< v = -f_t grad f/|grad f|^2 (paper Eq. 4): no tangential part
+    TOTAL_VELOCITY = 1,      ///< level set + unit-normal invariance [Stam and Schmidt 2011]
+    CURVATURE_INVARIANCE = 2 ///< all six rows, weighted (paper Eq. 11)
+  };
+  enum CurvatureFormulas
+  {
+    KANATANI = 0, ///< paper Eq. 9
+    BELYAEV = 1   ///< paper Appendix A.2
+  };
+  /// Values of the Status point array.
+  enum VertexStatus
+  {
+    TRACKED = 0,      ///< moved with a fully determined velocity
+    OUTSIDE_GRID = 1, ///< left the grid: stopped for good
+    DEGENERATE = 2,   ///< zero or non-finite gradient or field value: stopped for the step
+    UNDETERMINED = 3  ///< moved, but part of the tangential velocity was not determined
+  };
+
+  ///@{
+  /// The initial surface (input port 1, optional): a vtkPolyData of triangles at StartTime.
+  /// Polygons and strips are triangulated (with a warning); vertices and lines are dropped. A mesh
+  /// off the surface is first projected onto it. When nothing is connected, the first frame is
+  /// contoured at IsoValue.
+  void SetSurfaceConnection(vtkAlgorithmOutput* output);
+  void SetSurfaceData(vtkDataObject* surface);
+  ///@}
+
+  ///@{
+  /// The iso value of the tracked surface f = IsoValue. Default 0.
+  vtkSetMacro(IsoValue, double);
+  vtkGetMacro(IsoValue, double);
+  ///@}
+
+  ///@{
+  /// Which conditions determine the velocity. Default CURVATURE_INVARIANCE.
+  vtkSetClampMacro(VelocityMethod, int, NORMAL_VELOCITY, CURVATURE_INVARIANCE);
+  vtkGetMacro(VelocityMethod, int);
+  void SetVelocityMethodToNormal() { this->SetVelocityMethod(NORMAL_VELOCITY); }
+  void SetVelocityMethodToTotalVelocity() { this->SetVelocityMethod(TOTAL_VELOCITY); }
+  void SetVelocityMethodToCurvatureInvariance() { this->SetVelocityMethod(CURVATURE_INVARIANCE); }
+  ///@}
+
+  ///@{
+  /// Formula for the Gaussian curvature (the mean curvature is the same in both). Default KANATANI.
+  vtkSetClampMacro(CurvatureFormula, int, KANATANI, BELYAEV);
+  vtkGetMacro(CurvatureFormula, int);
+  void SetCurvatureFormulaToKanatani() { this->SetCurvatureFormula(KANATANI); }
+  void SetCurvatureFormulaToBelyaev() { this->SetCurvatureFormula(BELYAEV); }
+  ///@}
+
+  ///@{
+  /// Row weights of the least-squares system. Every row is first scaled to velocity units (the
+  /// level-set row by 1/|grad f|, the total-velocity rows by l/|grad f|, the H row by l^2, the K
+  /// row by l^3, with l the local radius of curvature), so weights compare like with like:
+  /// TotalVelocityWeight = CurvatureWeight = LevelSetWeight = 1 is the paper's equal weighting of
+  /// Eq. 11. Defaults: LevelSetWeight 1, TotalVelocityWeight 0.1 (the total-velocity rows assume
+  /// translation and are wrong under rotation, so they act as a weak prior where the curvature
+  /// rows say nothing), CurvatureWeight 1. TOTAL_VELOCITY uses its rows at weight 1. Negative
+  /// values are clamped to 0.
+  vtkSetClampMacro(LevelSetWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(LevelSetWeight, double);
+  vtkSetClampMacro(TotalVelocityWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TotalVelocityWeight, double);
+  vtkSetClampMacro(CurvatureWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(CurvatureWeight, double);
+  ///@}
+
+  ///@{
+  /// Relative singular-value cut-off of the weighted system: directions whose singular value is
+  /// below this fraction of the largest get no velocity (minimum-norm solution). Default 1e-3.
+  vtkSetClampMacro(SingularValueThreshold, double, 0.0, 1.0);
+  vtkGetMacro(SingularValueThreshold, double);
+  ///@}
+
+  ///@{
+  /// Fairing passes per time step (paper Sec. 3.4). Default 10; 0 disables fairing.
+  vtkSetClampMacro(FairingIterations, int, 0, VTK_INT_MAX);
+  vtkGetMacro(FairingIterations, int);
+  ///@}
+
+  ///@{
+  /// Spring stiffness of the fairing: the fraction of the way to the springs' equilibrium a vertex
+  /// moves per pass, in [0, 1]. Default 0.5.
+  vtkSetClampMacro(FairingStiffness, double, 0.0, 1.0);
+  vtkGetMacro(FairingStiffness, double);
+  ///@}
+
+  ///@{
+  /// When on, each vertex's stiffness is FairingStiffness * (1 - Determinacy): well-determined
+  /// vertices are held, poorly determined ones follow their neighbours (the paper's "variable
+  /// spring constants", its future work). Default off.
+  vtkSetMacro(AdaptiveStiffness, bool);
+  vtkGetMacro(AdaptiveStiffness, bool);
+  vtkBooleanMacro(AdaptiveStiffness, bool);
+  ///@}
+
+  ///@{
+  /// Newton iterations of each projection onto the surface (paper Eq. 12). Default 10.
+  vtkSetClampMacro(ProjectionIterations, int, 1, 1000);
+  vtkGetMacro(ProjectionIterations, int);
+  ///@}
+
+  ///@{
+  /// Time at which tracking starts: the first time step at or after it. Default: the first time
+  /// step (any value at or below it, e.g. the default -1e300).
+  vtkSetMacro(StartTime, double);
+  vtkGetMacro(StartTime, double);
+  ///@}
+
+  /// Drop the cached state: the next request starts again from StartTime.
+  void ResetCache();
+
+  /// Frame the mesh is at now (index into the input's TIME_STEPS), or -1 before the first update.
+  int GetCachedTimeIndex() const { return this->CachedIndex; }
+
 protected:
-  vtkSurfaceTracker() = default;
-  ~vtkSurfaceTracker() override = default;
+  vtkSurfaceTracker();
+  ~vtkSurfaceTracker() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double IsoValue = 0.0;
+  int VelocityMethod = CURVATURE_INVARIANCE;
+  int CurvatureFormula = KANATANI;
+  double LevelSetWeight = 1.0;
+  double TotalVelocityWeight = 0.1;
+  double CurvatureWeight = 1.0;
+  double SingularValueThreshold = 1e-3;
+  int FairingIterations = 10;
+  double FairingStiffness = 0.5;
+  bool AdaptiveStiffness = false;
+  int ProjectionIterations = 10;
+  double StartTime = -1e300;
+
 private:
   vtkSurfaceTracker(const vtkSurfaceTracker&) = delete;
   void operator=(const vtkSurfaceTracker&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+  int CachedIndex = -1;
 };
+
 #endif
