@@ -17,6 +17,11 @@ if (NOT VTK_DIR AND EXISTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paravie
   set(VTK_DIR "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk" CACHE PATH "VTK config dir")
 endif ()
 
+# The python3 first on PATH may not see ParaView's VTK; Debian's does.
+if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with ParaView's VTK")
+endif ()
+
 set(surfacetracking_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   FiltersCore FiltersGeneral IOXML IOImage IOLegacy
