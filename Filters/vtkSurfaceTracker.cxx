@@ -3,6 +3,7 @@
 #include "vtkArrayDispatch.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCleanPolyData.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -96,7 +97,6 @@ struct vtkSurfaceTracker::Internals
   vtkSmartPointer<vtkPolyData> Structure; // initial mesh: cells and input arrays
   std::vector<Vec3> InputPoints;          // positions as given, for Displacement
   double TrackedTime = 0.0;
-  double LengthScale = 1.0; // bounding-box diagonal of the initial mesh: caps the row scaling
   bool Stopped = false; // tracking cannot go on (bad frame); the mesh stays where it is
 
   double TimeOf(int index) const { return this->TimeSteps.empty() ? 0.0 : this->TimeSteps[index]; }
@@ -333,6 +333,45 @@ bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
   return !triangles.empty();
 }
 
+// The mesh without the triangles that use non-finite points, and without unused points.
+vtkSmartPointer<vtkPolyData> WithoutNonFinitePoints(vtkPolyData* mesh)
+{
+  const vtkIdType np = mesh->GetNumberOfPoints();
+  std::vector<bool> finite(np);
+  bool all = true;
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    finite[i] = std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+    all = all && finite[i];
+  }
+  if (all)
+  {
+    return mesh;
+  }
+  vtkNew<vtkCellArray> kept;
+  vtkIdType npts;
+  const vtkIdType* ids;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    if (std::all_of(ids, ids + npts, [&](vtkIdType id) { return finite[id]; }))
+    {
+      kept->InsertNextCell(npts, ids);
+    }
+  }
+  vtkNew<vtkPolyData> filtered;
+  filtered->SetPoints(mesh->GetPoints());
+  filtered->GetPointData()->PassData(mesh->GetPointData());
+  filtered->SetPolys(kept);
+  vtkNew<vtkCleanPolyData> clean; // drops the unused points, merges nothing
+  clean->SetInputData(filtered);
+  clean->PointMergingOff();
+  clean->Update();
+  return clean->GetOutput();
+}
+
 // Adds a double point array of n tuples.
 vtkDoubleArray* AddArray(vtkPointData* pd, const char* name, int components, vtkIdType n)
 {
@@ -390,7 +429,6 @@ int vtkSurfaceTracker::RequestData(
   options.velocity.singularValueThreshold = this->SingularValueThreshold;
   options.fairing.iterations = this->FairingIterations;
   options.fairing.projectionIterations = this->ProjectionIterations;
-  options.velocity.maxLengthScale = in.LengthScale;
   options.fairingStiffness = this->FairingStiffness;
   options.adaptiveStiffness = this->AdaptiveStiffness;
 
@@ -443,7 +481,12 @@ int vtkSurfaceTracker::RequestData(
       contour->ComputeGradientsOff();
       contour->ComputeScalarsOff();
       contour->Update();
-      mesh = contour->GetOutput();
+      mesh = WithoutNonFinitePoints(contour->GetOutput());
+      if (mesh->GetNumberOfPoints() != contour->GetOutput()->GetNumberOfPoints())
+      {
+        vtkWarningMacro("the contour of the first frame crosses non-finite field values: its "
+                        "triangles there are dropped");
+      }
     }
     std::vector<Vec3> points;
     std::vector<std::array<int, 3>> triangles;
@@ -461,8 +504,6 @@ int vtkSurfaceTracker::RequestData(
     in.Structure->GetPointData()->PassData(mesh->GetPointData());
     in.Structure->GetCellData()->PassData(mesh->GetCellData());
     in.InputPoints = points;
-    in.LengthScale = std::max(mesh->GetLength(), frame.MeanSpacing());
-    options.velocity.maxLengthScale = in.LengthScale;
     in.Tracker.SetMesh(std::move(points), std::move(triangles));
     in.Tracker.ProjectOntoSurface(frame, this->IsoValue, options, SMPFor);
     in.Frame = std::move(frame);

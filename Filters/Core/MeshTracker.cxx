@@ -1,5 +1,6 @@
 #include "MeshTracker.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace surftrack
@@ -63,6 +64,34 @@ void MeshTracker::ProjectOntoSurface(const GridField& field, double iso,
     }
   });
   this->Ring = BuildRings(this->X, this->Tris);
+
+  // Median radius of curvature over the vertices where it is defined.
+  std::vector<double> radii;
+  radii.reserve(this->X.size());
+  Jet jet;
+  for (size_t i = 0; i < this->X.size(); ++i)
+  {
+    double K, H;
+    if (this->Stat[i] != VertexStatus::Tracked || !field.Evaluate(this->X[i], 2, jet))
+    {
+      continue;
+    }
+    Curvatures(jet.g, jet.H, options.velocity.formula, K, H);
+    const double kappa = std::sqrt(std::max(2.0 * H * H - K, 0.0));
+    if (kappa > 0.0 && std::isfinite(kappa))
+    {
+      radii.push_back(1.0 / kappa);
+    }
+  }
+  if (!radii.empty())
+  {
+    std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+    this->Length = radii[radii.size() / 2];
+  }
+  else
+  {
+    this->Length = field.MeanSpacing() * field.Dimensions()[0];
+  }
 }
 
 bool MeshTracker::Sample(const GridField& f0, const GridField& f1, double dt, double a,
@@ -93,6 +122,8 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
 {
   const double maxStep = MaxProjectionStep(f1);
   const FairingOptions fairing = ResolvedFairing(options, f1);
+  VelocityOptions velocity = options.velocity;
+  velocity.lengthScale = this->Length;
   parallelFor(this->X.size(), [&](std::size_t begin, std::size_t end) {
     FieldSample s;
     for (std::size_t i = begin; i < end; ++i)
@@ -111,7 +142,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
         this->Stat[i] = VertexStatus::OutsideGrid;
         continue;
       }
-      const VelocityResult r0 = SolveVelocity(s, options.velocity);
+      const VelocityResult r0 = SolveVelocity(s, velocity);
       const Vec3 xh = x0 + 0.5 * dt * r0.v;
       if (!r0.valid)
       {
@@ -123,7 +154,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
         this->Stat[i] = VertexStatus::OutsideGrid;
         continue;
       }
-      const VelocityResult rh = SolveVelocity(s, options.velocity);
+      const VelocityResult rh = SolveVelocity(s, velocity);
       if (!rh.valid)
       {
         this->Stat[i] = VertexStatus::Degenerate;

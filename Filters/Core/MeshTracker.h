@@ -48,8 +48,9 @@ public:
   /// rest lengths for fairing are taken at the next ProjectOntoSurface().
   void SetMesh(std::vector<Vec3> points, std::vector<std::array<int, 3>> triangles);
 
-  /// Move every vertex onto f = iso (Newton), flag failures, and take the edge lengths of the
-  /// projected mesh as the fairing rest lengths.
+  /// Move every vertex onto f = iso (Newton), flag failures, take the edge lengths of the
+  /// projected mesh as the fairing rest lengths, and its median radius of curvature (inverse
+  /// root mean square of the principal curvatures) as the length that scales the velocity rows.
   void ProjectOntoSurface(const GridField& field, double iso, const TrackerOptions& options,
     const ParallelFor& parallelFor = SerialFor);
 
@@ -72,11 +73,14 @@ public:
   ///@}
   const std::vector<std::array<int, 3>>& Triangles() const { return this->Tris; }
   const MeshRings& Rings() const { return this->Ring; }
+  /// The row-scaling length (see Velocity.h), set by ProjectOntoSurface().
+  double LengthScale() const { return this->Length; }
 
 private:
   std::vector<Vec3> X;
   std::vector<std::array<int, 3>> Tris;
   MeshRings Ring;
+  double Length = 1.0;
   std::vector<Vec3> V;
   std::vector<double> Res, Det, FairDisp;
   std::vector<VertexStatus> Stat;

@@ -30,10 +30,7 @@ int VelocityRows(const FieldSample& s, const VelocityOptions& o, Eigen::Matrix<d
     return 1;
   }
 
-  double K, H;
-  Curvatures(g, s.jet.H, o.formula, K, H);
-  const double kappaRms = std::sqrt(std::max(2.0 * H * H - K, 0.0));
-  const double l = (kappaRms * o.maxLengthScale > 1.0) ? 1.0 / kappaRms : o.maxLengthScale;
+  const double l = o.lengthScale;
 
   // Total velocity, scaled by l / |g|: P (Hf v + g_t) = 0.
   const double tvWeight =
@@ -92,13 +89,14 @@ VelocityResult SolveVelocity(const FieldSample& s, const VelocityOptions& o)
     return r;
   }
   const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> ub = svd.matrixU().transpose() * bu;
+  // Tikhonov filter factors sigma / (sigma^2 + lambda^2) rather than a hard cut-off: the solution
+  // is continuous in the data, and a barely determined direction cannot get a huge velocity
+  // (at most |u'b| / (2 lambda)).
+  const double lambda = o.singularValueThreshold * sigma[0];
   for (int k = 0; k < 3; ++k)
   {
-    if (sigma[k] > o.singularValueThreshold * sigma[0])
-    {
-      r.v += (ub[k] / sigma[k]) * svd.matrixV().col(k);
-      ++r.rank;
-    }
+    r.v += (sigma[k] * ub[k] / (sigma[k] * sigma[k] + lambda * lambda)) * svd.matrixV().col(k);
+    r.rank += (sigma[k] > lambda) ? 1 : 0;
   }
   r.determinacy = sigma[2] / sigma[0];
   r.residual = (Au * r.v - bu).norm();

@@ -10,20 +10,21 @@
 // Row scaling (so that the solution does not change when f is multiplied by a positive constant,
 // and scales with space): every row is divided so that its right-hand side is a velocity,
 //   level set / |g|,  total velocity * l / |g|,  H row * l^2,  K row * l^3,
-// with l the local radius of curvature l = 1 / sqrt(max(2H^2 - K, 0)) (the inverse root mean
-// square of the principal curvatures, which are 1/l for a sphere of radius l), capped at
-// VelocityOptions::maxLengthScale where the surface is flat. With this l, every row's coefficients
-// are of order one on a sphere, so the weights compare like with like; weights 1, 1, 1 are the
-// paper's equal weighting of Eq. 11.
+// with l one length for the whole surface, VelocityOptions::lengthScale: the caller passes the
+// median radius of curvature of the initial surface (MeshTracker does). On features of that
+// size every row's coefficients are of order one (on a sphere of radius l: |n| = 1,
+// |l P Hf / |g|| = 1, |l^2 grad H| = 1, |l^3 grad K| = 2), so the weights compare like with like;
+// weights 1, 1, 1 are the paper's equal weighting of Eq. 11. (A local l = 1/curvature would
+// blow the curvature rows up on flat parts, where they carry only noise.)
 //
-// The solve is rank-deficiency safe: singular values below singularValueThreshold * sigma_max
-// are dropped (minimum-norm solution: no motion along directions the rows do not determine).
+// The solve is rank-deficiency safe: it is damped least squares (Tikhonov), with damping
+// lambda = singularValueThreshold * sigma_max, i.e. filter factors sigma^2 / (sigma^2 + lambda^2)
+// on the SVD: directions with sigma >> lambda are solved exactly, directions with sigma << lambda
+// get no velocity (as the minimum-norm solution), and the result is continuous in between.
 #ifndef SurfaceTracking_Velocity_h
 #define SurfaceTracking_Velocity_h
 
 #include "Curvature.h"
-
-#include <limits>
 
 namespace surftrack
 {
@@ -44,11 +45,11 @@ struct VelocityOptions
   double totalVelocityWeight = 0.1;
   /// Weight of the two curvature rows in CurvatureInvariance.
   double curvatureWeight = 1.0;
-  /// Relative singular-value cut-off of the weighted system (dimensionless).
+  /// Relative damping of the weighted system: singular values well below
+  /// singularValueThreshold * sigma_max are not solved for (dimensionless).
   double singularValueThreshold = 1e-3;
-  /// Largest length l used to scale rows (in length units; flat regions). Set by the caller to
-  /// a length of the scene, e.g. the mesh's bounding-box diagonal.
-  double maxLengthScale = std::numeric_limits<double>::infinity();
+  /// The length l that scales the rows (length units): the typical radius of curvature.
+  double lengthScale = 1.0;
 };
 
 struct VelocityResult
@@ -56,7 +57,7 @@ struct VelocityResult
   Vec3 v = Vec3::Zero();    ///< surface velocity, L/T
   double residual = 0.0;    ///< |A v - b| of the weighted, scaled system, L/T
   double determinacy = 0.0; ///< sigma_min / sigma_max of the weighted system, in [0, 1]
-  int rank = 0;             ///< singular values kept
+  int rank = 0;             ///< singular values above the damping
   bool valid = false;       ///< false when the gradient vanishes or a value is not finite
 };
 

@@ -126,7 +126,9 @@ void TestInvariance()
       const VelocityResult rf2 = SolveVelocity(RigidSample(x, w, trans, 1e-3), o);
       // Space scaled by 10: the point moves to 10 x, velocities scale by 10.
       const double s = 10.0;
-      const VelocityResult rs = SolveVelocity(RigidSample(s * x, w, s * trans, 1.0, s), o);
+      VelocityOptions os = o;
+      os.lengthScale = s * o.lengthScale; // the length unit scales with space
+      const VelocityResult rs = SolveVelocity(RigidSample(s * x, w, s * trans, 1.0, s), os);
       const double scale = r.v.norm();
       fieldWorst = std::max({ fieldWorst, (rf.v - r.v).norm() / scale, (rf2.v - r.v).norm() / scale });
       spaceWorst = std::max(spaceWorst, (rs.v - s * r.v).norm() / (s * scale));
