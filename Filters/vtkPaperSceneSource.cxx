@@ -127,6 +127,18 @@ void vtkPaperSceneSource::GetRigidMotion(double t, double rotation[9], double tr
   const double c = std::cos(angle);
   const double s = std::sin(angle);
   const double r[9] = { c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0 };
+  if (this->Scene == ORBIT)
+  {
+    // A lone ball has no visible orientation: its material translates with the centre p(t),
+    // x(t) = x(0) + p(t) - p(0), p(t) = Rz(2 pi t) p(0).
+    const double p0 = this->CircleRadius * this->BallRadius;
+    const double identity[9] = { 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
+    std::copy(identity, identity + 9, rotation);
+    translation[0] = (c - 1.0) * p0;
+    translation[1] = s * p0;
+    translation[2] = 0.0;
+    return;
+  }
   std::copy(r, r + 9, rotation);
   for (int a = 0; a < 3; ++a)
   {

@@ -23,8 +23,10 @@
  * - ROTATION (paper Fig. 6, after Stam and Schmidt 2011; the default): three balls on the
  *   circle of radius CircleRadius sigma in the plane z = 0, at angles 90, 210 and 330 degrees,
  *   rotating rigidly about the z axis. R = Rz(2 pi t), c = 0.
- * - ORBIT (paper Fig. 8): one ball, centre (CircleRadius sigma, 0, 0), orbiting the z axis
- *   rigidly (the ball's material turns with the orbit). R = Rz(2 pi t), c = 0.
+ * - ORBIT (paper Fig. 8): one ball, centre p(0) = (CircleRadius sigma, 0, 0), orbiting the z
+ *   axis, p(t) = Rz(2 pi t) p(0). A lone ball's spin is invisible in its field, so its material
+ *   is taken to translate with the centre (the paper's reference: the ideal result keeps the
+ *   mesh on the ball, unturned). R = I, c = p(t) - p(0).
  * - FUSED_ROTATION: as ROTATION, on a circle of radius 0.8 CircleRadius sigma (0.4 sigma by
  *   default), meant with the threshold T = 0.8 at which the three balls fuse into one blob.
  * - SCREW: four unequal balls, radii (1.0, 0.8, 0.9, 0.7) sigma, weights (1, 0.8, 1.2, 0.9),

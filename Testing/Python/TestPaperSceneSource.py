@@ -217,9 +217,10 @@ class TestPaperSceneSource(unittest.TestCase):
         orbit = make_source(vtkPaperSceneSource.ORBIT)
         np.testing.assert_allclose(particles(orbit, 0.25)[0], [(0.0, 0.5, 0.0)], rtol=0, atol=TOL)
         np.testing.assert_allclose(particles(orbit, 0.5)[0], [(-0.5, 0.0, 0.0)], rtol=0, atol=TOL)
-        # The orbit is rigid: the ball's material turns with it.
-        rotation, _ = rigid_motion(orbit, 0.25)
-        np.testing.assert_allclose(rotation, [[0, -1, 0], [1, 0, 0], [0, 0, 1]], rtol=0, atol=TOL)
+        # A lone ball's spin is invisible: its material translates with the centre.
+        rotation, translation = rigid_motion(orbit, 0.25)
+        np.testing.assert_array_equal(rotation, np.eye(3))
+        np.testing.assert_allclose(translation, [-0.5, 0.5, 0.0], rtol=0, atol=TOL)
 
     def test_translation_moves_by_speed_times_time(self):
         sigma = 2.0
