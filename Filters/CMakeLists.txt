@@ -5,6 +5,7 @@ add_library(SurfaceTrackingCore OBJECT
   Core/Fairing.cxx
   Core/GridField.cxx
   Core/MeshTracker.cxx
+  Core/RigidCompletion.cxx
   Core/Velocity.cxx)
 set_target_properties(SurfaceTrackingCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(SurfaceTrackingCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")

@@ -8,6 +8,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFlyingEdges3D.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -18,6 +19,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTrivialProducer.h"
 #include "vtkTriangleFilter.h"
@@ -132,6 +134,11 @@ void vtkSurfaceTracker::ResetCache()
   this->CachedIndex = -1;
   this->Internal->Continuing = false;
   this->Modified();
+}
+
+double vtkSurfaceTracker::GetLengthScale() const
+{
+  return this->CachedIndex < 0 ? 0.0 : this->Internal->Tracker.LengthScale();
 }
 
 //------------------------------------------------------------------------------
@@ -372,6 +379,62 @@ vtkSmartPointer<vtkPolyData> WithoutNonFinitePoints(vtkPolyData* mesh)
   return clean->GetOutput();
 }
 
+// Fit samples spread at about radius/4 over the mesh (greedy: a vertex becomes a sample unless
+// one lies within that distance), and for every vertex the samples within radius.
+surftrack::Neighbourhoods MaterialNeighbourhoods(const std::vector<Vec3>& X, double radius)
+{
+  vtkNew<vtkPoints> all;
+  all->SetDataTypeToDouble();
+  all->SetNumberOfPoints(static_cast<vtkIdType>(X.size()));
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    all->SetPoint(static_cast<vtkIdType>(i), X[i].data());
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(all);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(cloud);
+  locator->BuildLocator();
+  std::vector<char> covered(X.size(), 0);
+  std::vector<int> sampleIds;
+  vtkNew<vtkIdList> ids;
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    if (covered[i])
+    {
+      continue;
+    }
+    sampleIds.push_back(static_cast<int>(i));
+    locator->FindPointsWithinRadius(0.25 * radius, X[i].data(), ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      covered[ids->GetId(k)] = 1;
+    }
+  }
+  vtkNew<vtkPoints> samplePoints;
+  samplePoints->SetDataTypeToDouble();
+  for (int j : sampleIds)
+  {
+    samplePoints->InsertNextPoint(X[j].data());
+  }
+  vtkNew<vtkPolyData> sampleCloud;
+  sampleCloud->SetPoints(samplePoints);
+  vtkNew<vtkStaticPointLocator> sampleLocator;
+  sampleLocator->SetDataSet(sampleCloud);
+  sampleLocator->BuildLocator();
+  std::vector<std::vector<int>> candidates(X.size());
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    sampleLocator->FindPointsWithinRadius(radius, X[i].data(), ids);
+    candidates[i].reserve(ids->GetNumberOfIds());
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      candidates[i].push_back(sampleIds[ids->GetId(k)]);
+    }
+  }
+  return surftrack::MakeNeighbourhoods(X, candidates, radius);
+}
+
 // Adds a double point array of n tuples.
 vtkDoubleArray* AddArray(vtkPointData* pd, const char* name, int components, vtkIdType n)
 {
@@ -431,6 +494,8 @@ int vtkSurfaceTracker::RequestData(
   options.fairing.projectionIterations = this->ProjectionIterations;
   options.fairingStiffness = this->FairingStiffness;
   options.adaptiveStiffness = this->AdaptiveStiffness;
+  options.rigidDamping = this->RigidDamping;
+  options.velocity.completionThreshold = this->CompletionThreshold;
 
   if (this->CachedIndex < 0)
   {
@@ -506,6 +571,11 @@ int vtkSurfaceTracker::RequestData(
     in.InputPoints = points;
     in.Tracker.SetMesh(std::move(points), std::move(triangles));
     in.Tracker.ProjectOntoSurface(frame, this->IsoValue, options, SMPFor);
+    if (this->VelocityMethod == RIGID_COMPLETION)
+    {
+      in.Tracker.SetNeighbourhoods(MaterialNeighbourhoods(
+        in.Tracker.Points(), this->NeighbourhoodRadius * in.Tracker.LengthScale()));
+    }
     in.Frame = std::move(frame);
     in.Stopped = false;
     this->CachedIndex = in.RequestedIndex;
@@ -637,5 +707,8 @@ void vtkSurfaceTracker::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AdaptiveStiffness: " << this->AdaptiveStiffness << "\n";
   os << indent << "ProjectionIterations: " << this->ProjectionIterations << "\n";
   os << indent << "StartTime: " << this->StartTime << "\n";
+  os << indent << "NeighbourhoodRadius: " << this->NeighbourhoodRadius << "\n";
+  os << indent << "CompletionThreshold: " << this->CompletionThreshold << "\n";
+  os << indent << "RigidDamping: " << this->RigidDamping << "\n";
   os << indent << "CachedTimeIndex: " << this->CachedIndex << "\n";
 }

@@ -66,7 +66,9 @@ public:
   {
     NORMAL_VELOCITY = 0,     ///< v = -f_t grad f/|grad f|^2 (paper Eq. 4): no tangential part
     TOTAL_VELOCITY = 1,      ///< level set + unit-normal invariance [Stam and Schmidt 2011]
-    CURVATURE_INVARIANCE = 2 ///< all six rows, weighted (paper Eq. 11)
+    CURVATURE_INVARIANCE = 2, ///< all six rows, weighted (paper Eq. 11)
+    RIGID_COMPLETION = 3      ///< level set + curvature rows; where they say nothing, the rigid
+                              ///< motion that best fits the rows of a neighbourhood
   };
   enum CurvatureFormulas
   {
@@ -99,11 +101,36 @@ public:
 
   ///@{
   /// Which conditions determine the velocity. Default CURVATURE_INVARIANCE.
-  vtkSetClampMacro(VelocityMethod, int, NORMAL_VELOCITY, CURVATURE_INVARIANCE);
+  vtkSetClampMacro(VelocityMethod, int, NORMAL_VELOCITY, RIGID_COMPLETION);
   vtkGetMacro(VelocityMethod, int);
   void SetVelocityMethodToNormal() { this->SetVelocityMethod(NORMAL_VELOCITY); }
   void SetVelocityMethodToTotalVelocity() { this->SetVelocityMethod(TOTAL_VELOCITY); }
   void SetVelocityMethodToCurvatureInvariance() { this->SetVelocityMethod(CURVATURE_INVARIANCE); }
+  void SetVelocityMethodToRigidCompletion() { this->SetVelocityMethod(RIGID_COMPLETION); }
+  ///@}
+
+  ///@{
+  /// RIGID_COMPLETION: radius of the neighbourhood whose rigid motion completes each vertex's
+  /// velocity, in units of the initial surface's median radius of curvature (1 = the radius of
+  /// a sphere of the blob's typical curvature). Larger follows rigid motion better and true
+  /// deformation worse. Default 2.5.
+  vtkSetClampMacro(NeighbourhoodRadius, double, 1e-3, 1e3);
+  vtkGetMacro(NeighbourhoodRadius, double);
+  ///@}
+
+  ///@{
+  /// RIGID_COMPLETION: relative damping of each vertex's own rows toward the neighbourhood's
+  /// rigid velocity: directions whose singular value is well below this fraction of the largest
+  /// take the rigid velocity, directions well above it the rows' solution. Default 0.3.
+  vtkSetClampMacro(CompletionThreshold, double, 0.0, 1e3);
+  vtkGetMacro(CompletionThreshold, double);
+  ///@}
+
+  ///@{
+  /// RIGID_COMPLETION: damping of each neighbourhood's fitted rotation, relative to the largest
+  /// eigenvalue of its 6x6 system, so that an invisible spin falls back to none. Default 1e-3.
+  vtkSetClampMacro(RigidDamping, double, 0.0, 1.0);
+  vtkGetMacro(RigidDamping, double);
   ///@}
 
   ///@{
@@ -176,6 +203,10 @@ public:
   /// Drop the cached state: the next request starts again from StartTime.
   void ResetCache();
 
+  /// The length that scales the velocity rows: the median radius of curvature of the initial
+  /// surface (0 before the first update).
+  double GetLengthScale() const;
+
   /// Frame the mesh is at now (index into the input's TIME_STEPS), or -1 before the first update.
   int GetCachedTimeIndex() const { return this->CachedIndex; }
 
@@ -200,6 +231,9 @@ protected:
   bool AdaptiveStiffness = false;
   int ProjectionIterations = 10;
   double StartTime = -1e300;
+  double NeighbourhoodRadius = 2.5;
+  double CompletionThreshold = 0.3;
+  double RigidDamping = 1e-3;
 
 private:
   vtkSurfaceTracker(const vtkSurfaceTracker&) = delete;

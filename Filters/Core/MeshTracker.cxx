@@ -117,50 +117,106 @@ bool MeshTracker::Sample(const GridField& f0, const GridField& f1, double dt, do
   return true;
 }
 
+void MeshTracker::Velocities(const GridField& f0, const GridField& f1, double dt, double a,
+  const std::vector<Vec3>& P, const TrackerOptions& options, const ParallelFor& parallelFor,
+  std::vector<VelocityResult>& results)
+{
+  VelocityOptions velocity = options.velocity;
+  velocity.lengthScale = this->Length;
+  const bool complete = velocity.method == VelocityMethod::RigidCompletion;
+  results.assign(P.size(), VelocityResult());
+  std::vector<FieldSample> samples(complete ? P.size() : 0);
+  std::vector<RowBlock> rows(complete ? P.size() : 0);
+  parallelFor(P.size(), [&](std::size_t begin, std::size_t end) {
+    FieldSample s;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      if (this->Stat[i] == VertexStatus::OutsideGrid)
+      {
+        continue;
+      }
+      if (!Sample(f0, f1, dt, a, P[i], s))
+      {
+        this->Stat[i] = VertexStatus::OutsideGrid;
+        continue;
+      }
+      if (!complete)
+      {
+        results[i] = SolveVelocity(s, velocity);
+        continue;
+      }
+      // Rigid completion needs every vertex's rows before any vertex is solved.
+      samples[i] = s;
+      const double gg = s.jet.g.squaredNorm();
+      if (gg > 0.0 && std::isfinite(gg))
+      {
+        Eigen::Matrix<double, 6, 3> A;
+        Eigen::Matrix<double, 6, 1> b;
+        VelocityRows(s, velocity, A, b);
+        rows[i].A = A.topRows<3>();
+        rows[i].b = b.head<3>();
+        rows[i].valid = rows[i].A.allFinite() && rows[i].b.allFinite();
+      }
+    }
+  });
+  if (!complete)
+  {
+    return;
+  }
+  std::vector<Vec3> fitted;
+  FitRigidVelocities(P, rows, this->Near, options.rigidDamping, fitted, parallelFor);
+  parallelFor(P.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      if (this->Stat[i] != VertexStatus::OutsideGrid)
+      {
+        results[i] = SolveVelocity(samples[i], velocity, fitted[i]);
+      }
+    }
+  });
+}
+
 void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, double iso,
   const TrackerOptions& options, const ParallelFor& parallelFor)
 {
   const double maxStep = MaxProjectionStep(f1);
   const FairingOptions fairing = ResolvedFairing(options, f1);
-  VelocityOptions velocity = options.velocity;
-  velocity.lengthScale = this->Length;
-  parallelFor(this->X.size(), [&](std::size_t begin, std::size_t end) {
-    FieldSample s;
+  const size_t n = this->X.size();
+  std::fill(this->V.begin(), this->V.end(), Vec3::Zero());
+  std::fill(this->Res.begin(), this->Res.end(), 0.0);
+  std::fill(this->Det.begin(), this->Det.end(), 0.0);
+  std::fill(this->FairDisp.begin(), this->FairDisp.end(), 0.0);
+
+  // Explicit midpoint rule: v0 at the start, vh at the half step from xh = x0 + dt/2 v0.
+  std::vector<VelocityResult> r0, rh;
+  this->Velocities(f0, f1, dt, 0.0, this->X, options, parallelFor, r0);
+  std::vector<Vec3> xh(this->X);
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (r0[i].valid)
+    {
+      xh[i] += 0.5 * dt * r0[i].v;
+    }
+    else if (this->Stat[i] != VertexStatus::OutsideGrid)
+    {
+      this->Stat[i] = VertexStatus::Degenerate;
+    }
+  }
+  this->Velocities(f0, f1, dt, 0.5, xh, options, parallelFor, rh);
+
+  parallelFor(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      this->V[i] = Vec3::Zero();
-      this->Res[i] = 0.0;
-      this->Det[i] = 0.0;
-      this->FairDisp[i] = 0.0;
       if (this->Stat[i] == VertexStatus::OutsideGrid)
       {
         continue;
       }
-      const Vec3 x0 = this->X[i];
-      if (!Sample(f0, f1, dt, 0.0, x0, s))
-      {
-        this->Stat[i] = VertexStatus::OutsideGrid;
-        continue;
-      }
-      const VelocityResult r0 = SolveVelocity(s, velocity);
-      const Vec3 xh = x0 + 0.5 * dt * r0.v;
-      if (!r0.valid)
+      if (!r0[i].valid || !rh[i].valid)
       {
         this->Stat[i] = VertexStatus::Degenerate;
         continue;
       }
-      if (!Sample(f0, f1, dt, 0.5, xh, s))
-      {
-        this->Stat[i] = VertexStatus::OutsideGrid;
-        continue;
-      }
-      const VelocityResult rh = SolveVelocity(s, velocity);
-      if (!rh.valid)
-      {
-        this->Stat[i] = VertexStatus::Degenerate;
-        continue;
-      }
-      Vec3 x1 = x0 + dt * rh.v;
+      Vec3 x1 = this->X[i] + dt * rh[i].v;
       const ProjectionResult pr = ProjectOntoLevelSet(f1, iso, x1,
         options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
       if (pr == ProjectionResult::OutsideGrid)
@@ -174,10 +230,10 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
         continue;
       }
       this->X[i] = x1;
-      this->V[i] = rh.v;
-      this->Res[i] = rh.residual;
-      this->Det[i] = rh.determinacy;
-      this->Stat[i] = (rh.rank == 3) ? VertexStatus::Tracked : VertexStatus::Undetermined;
+      this->V[i] = rh[i].v;
+      this->Res[i] = rh[i].residual;
+      this->Det[i] = rh[i].determinacy;
+      this->Stat[i] = (rh[i].rank == 3) ? VertexStatus::Tracked : VertexStatus::Undetermined;
     }
   });
 

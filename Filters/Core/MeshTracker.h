@@ -14,6 +14,7 @@
 #define SurfaceTracking_MeshTracker_h
 
 #include "Fairing.h"
+#include "RigidCompletion.h"
 #include "Velocity.h"
 
 #include <array>
@@ -39,6 +40,9 @@ struct TrackerOptions
   /// When true, each vertex's fairing strength is stiffness * (1 - Determinacy): well-determined
   /// vertices are held, poorly determined ones follow their neighbours (paper's future work).
   bool adaptiveStiffness = false;
+  /// RigidCompletion: damping of the fitted rotation, relative to the largest eigenvalue of each
+  /// neighbourhood's 6x6 system (RigidCompletion.h).
+  double rigidDamping = 1e-3;
 };
 
 class MeshTracker
@@ -53,6 +57,11 @@ public:
   /// root mean square of the principal curvatures) as the length that scales the velocity rows.
   void ProjectOntoSurface(const GridField& field, double iso, const TrackerOptions& options,
     const ParallelFor& parallelFor = SerialFor);
+
+  /// RigidCompletion: the fit samples around each vertex (built by the caller from the projected
+  /// mesh, e.g. with a point locator; material neighbourhoods, kept for the whole run).
+  void SetNeighbourhoods(Neighbourhoods neighbourhoods) { this->Near = std::move(neighbourhoods); }
+  const Neighbourhoods& GetNeighbourhoods() const { return this->Near; }
 
   /// Advance from f0 (time t0) to f1 (t0 + dt), dt > 0, the two grids of equal geometry.
   void Step(const GridField& f0, const GridField& f1, double dt, double iso,
@@ -77,7 +86,14 @@ public:
   double LengthScale() const { return this->Length; }
 
 private:
+  /// Velocities of all vertices at positions P, with the field interpolated at a in [0, 1];
+  /// flags vertices outside the grid or degenerate (those get an invalid result).
+  void Velocities(const GridField& f0, const GridField& f1, double dt, double a,
+    const std::vector<Vec3>& P, const TrackerOptions& options, const ParallelFor& parallelFor,
+    std::vector<VelocityResult>& results);
+
   std::vector<Vec3> X;
+  Neighbourhoods Near;
   std::vector<std::array<int, 3>> Tris;
   MeshRings Ring;
   double Length = 1.0;

@@ -21,41 +21,84 @@ int VelocityRows(const FieldSample& s, const VelocityOptions& o, Eigen::Matrix<d
   const Vec3& g = s.jet.g;
   const double norm = g.norm();
   const Vec3 n = g / norm;
+  const double l = o.lengthScale;
 
   // Level set, divided by |g|: n'v = -f_t / |g|.
   A.row(0) = o.levelSetWeight * n.transpose();
   b[0] = -o.levelSetWeight * s.ft / norm;
+  int rows = 1;
   if (o.method == VelocityMethod::Normal)
   {
-    return 1;
+    return rows;
   }
 
-  const double l = o.lengthScale;
-
-  // Total velocity, scaled by l / |g|: P (Hf v + g_t) = 0.
-  const double tvWeight =
-    (o.method == VelocityMethod::TotalVelocity) ? 1.0 : o.totalVelocityWeight;
-  const Mat3 P = Mat3::Identity() - n * n.transpose();
-  const double tvScale = tvWeight * l / norm;
-  A.block<3, 3>(1, 0) = tvScale * P * s.jet.H;
-  b.segment<3>(1) = -tvScale * P * s.gt;
+  if (o.method == VelocityMethod::TotalVelocity || o.method == VelocityMethod::CurvatureInvariance)
+  {
+    // Total velocity, scaled by l / |g|: P (Hf v + g_t) = 0.
+    const double tvWeight =
+      (o.method == VelocityMethod::TotalVelocity) ? 1.0 : o.totalVelocityWeight;
+    const Mat3 P = Mat3::Identity() - n * n.transpose();
+    const double tvScale = tvWeight * l / norm;
+    A.block<3, 3>(rows, 0) = tvScale * P * s.jet.H;
+    b.segment<3>(rows) = -tvScale * P * s.gt;
+    rows += 3;
+  }
   if (o.method == VelocityMethod::TotalVelocity)
   {
-    return 4;
+    return rows;
   }
 
   // Curvature invariance, scaled by l^2 (H) and l^3 (K): gradH'v = -H_t, gradK'v = -K_t.
   const CurvatureJet c = CurvatureDerivatives(s, o.formula);
   const double hScale = o.curvatureWeight * l * l;
   const double kScale = hScale * l;
-  A.row(4) = hScale * c.gradH.transpose();
-  b[4] = -hScale * c.Ht;
-  A.row(5) = kScale * c.gradK.transpose();
-  b[5] = -kScale * c.Kt;
-  return 6;
+  A.row(rows) = hScale * c.gradH.transpose();
+  b[rows] = -hScale * c.Ht;
+  A.row(rows + 1) = kScale * c.gradK.transpose();
+  b[rows + 1] = -kScale * c.Kt;
+  return rows + 2;
 }
 
-VelocityResult SolveVelocity(const FieldSample& s, const VelocityOptions& o)
+void SolveDamped(const Eigen::Matrix<double, 6, 3>& A, const Eigen::Matrix<double, 6, 1>& b,
+  int rows, double threshold, const Vec3& prior, VelocityResult& r)
+{
+  const auto Au = A.topRows(rows);
+  const auto bu = b.head(rows);
+  r.valid = false;
+  if (!Au.allFinite() || !bu.allFinite() || !prior.allFinite())
+  {
+    return;
+  }
+  Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 6, 3>> svd(
+    Au, Eigen::ComputeThinU | Eigen::ComputeFullV);
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> sigmaThin = svd.singularValues();
+  Vec3 sigma = Vec3::Zero();
+  sigma.head(sigmaThin.size()) = sigmaThin;
+  if (!(sigma[0] > 0.0))
+  {
+    return;
+  }
+  // Tikhonov filter factors sigma^2 / (sigma^2 + lambda^2) rather than a hard cut-off: the
+  // solution is continuous in the data, a barely determined direction cannot get a huge
+  // velocity (at most |u'b| / (2 lambda)), and undetermined directions take the prior.
+  const double lambda = threshold * sigma[0];
+  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> ub = svd.matrixU().transpose() * bu;
+  r.v = Vec3::Zero();
+  r.rank = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vec3 vk = svd.matrixV().col(k);
+    const double denom = sigma[k] * sigma[k] + lambda * lambda;
+    const double fromRows = (k < ub.size()) ? sigma[k] * ub[k] / denom : 0.0;
+    r.v += (fromRows + (lambda * lambda / denom) * vk.dot(prior)) * vk;
+    r.rank += (sigma[k] > lambda) ? 1 : 0;
+  }
+  r.determinacy = sigma[2] / sigma[0];
+  r.residual = (Au * r.v - bu).norm();
+  r.valid = r.v.allFinite();
+}
+
+VelocityResult SolveVelocity(const FieldSample& s, const VelocityOptions& o, const Vec3& prior)
 {
   VelocityResult r;
   const double gg = s.jet.g.squaredNorm();
@@ -71,36 +114,17 @@ VelocityResult SolveVelocity(const FieldSample& s, const VelocityOptions& o)
     r.valid = r.v.allFinite();
     return r;
   }
-
   Eigen::Matrix<double, 6, 3> A;
   Eigen::Matrix<double, 6, 1> b;
   const int rows = VelocityRows(s, o, A, b);
-  const auto Au = A.topRows(rows);
-  const auto bu = b.head(rows);
-  if (!Au.allFinite() || !bu.allFinite())
+  if (o.method == VelocityMethod::RigidCompletion)
   {
-    return r;
+    SolveDamped(A, b, rows, o.completionThreshold, prior, r);
   }
-  Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 6, 3>> svd(
-    Au, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Vec3 sigma = svd.singularValues();
-  if (!(sigma[0] > 0.0))
+  else
   {
-    return r;
+    SolveDamped(A, b, rows, o.singularValueThreshold, Vec3::Zero(), r);
   }
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1> ub = svd.matrixU().transpose() * bu;
-  // Tikhonov filter factors sigma / (sigma^2 + lambda^2) rather than a hard cut-off: the solution
-  // is continuous in the data, and a barely determined direction cannot get a huge velocity
-  // (at most |u'b| / (2 lambda)).
-  const double lambda = o.singularValueThreshold * sigma[0];
-  for (int k = 0; k < 3; ++k)
-  {
-    r.v += (sigma[k] * ub[k] / (sigma[k] * sigma[k] + lambda * lambda)) * svd.matrixV().col(k);
-    r.rank += (sigma[k] > lambda) ? 1 : 0;
-  }
-  r.determinacy = sigma[2] / sigma[0];
-  r.residual = (Au * r.v - bu).norm();
-  r.valid = r.v.allFinite();
   return r;
 }
 }

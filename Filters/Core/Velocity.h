@@ -32,7 +32,9 @@ enum class VelocityMethod
 {
   Normal = 0,             ///< v = -f_t g / |g|^2 (paper Eq. 4): no tangential part
   TotalVelocity = 1,      ///< level set + total-velocity rows [Stam and Schmidt 2011]
-  CurvatureInvariance = 2 ///< all six rows, weighted (paper Eq. 11)
+  CurvatureInvariance = 2, ///< all six rows, weighted (paper Eq. 11)
+  RigidCompletion = 3      ///< level set + curvature rows, completed by a neighbourhood's rigid
+                           ///< motion where they say nothing (RigidCompletion.h)
 };
 
 struct VelocityOptions
@@ -48,6 +50,11 @@ struct VelocityOptions
   /// Relative damping of the weighted system: singular values well below
   /// singularValueThreshold * sigma_max are not solved for (dimensionless).
   double singularValueThreshold = 1e-3;
+  /// RigidCompletion: the same damping, toward the fitted rigid velocity instead of zero. Larger
+  /// than singularValueThreshold, because finite-difference noise in the curvature gradients
+  /// gives the rows spurious singular values of order 1e-3 (measured on a 48^3 grid); the
+  /// neighbourhood fit, which averages many vertices, is the better source there.
+  double completionThreshold = 0.3;
   /// The length l that scales the rows (length units): the typical radius of curvature.
   double lengthScale = 1.0;
 };
@@ -61,13 +68,22 @@ struct VelocityResult
   bool valid = false;       ///< false when the gradient vanishes or a value is not finite
 };
 
-/// The weighted, scaled linear system A v = b for the method at a sample (rows as above).
-/// Returns the number of rows used (1, 4 or 6). A and b are filled in their first rows.
+/// The weighted, scaled linear system A v = b for the method at a sample (rows as above):
+/// level set; then for TotalVelocity and CurvatureInvariance the three total-velocity rows; then
+/// for CurvatureInvariance and RigidCompletion the H and K rows. Returns the number of rows used
+/// (1, 4, 6 or 3). A and b are filled in their first rows.
 int VelocityRows(const FieldSample& sample, const VelocityOptions& options,
   Eigen::Matrix<double, 6, 3>& A, Eigen::Matrix<double, 6, 1>& b);
 
-/// Solve for the velocity at a sample.
-VelocityResult SolveVelocity(const FieldSample& sample, const VelocityOptions& options);
+/// Solve for the velocity at a sample. For RigidCompletion, prior is the velocity taken where
+/// the rows say nothing (the fitted rigid velocity); the other methods use 0 there.
+VelocityResult SolveVelocity(
+  const FieldSample& sample, const VelocityOptions& options, const Vec3& prior = Vec3::Zero());
+
+/// Damped least squares argmin |A v - b|^2 + lambda^2 |v - prior|^2 over the first `rows` rows,
+/// lambda = threshold * sigma_max; fills v, residual, determinacy and rank of the result.
+void SolveDamped(const Eigen::Matrix<double, 6, 3>& A, const Eigen::Matrix<double, 6, 1>& b,
+  int rows, double threshold, const Vec3& prior, VelocityResult& result);
 }
 
 #endif

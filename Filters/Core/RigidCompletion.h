@@ -1,0 +1,63 @@
+// SurfaceTracking core: completing the velocity the field cannot determine from the rigid motion
+// that best fits a neighbourhood (beyond the paper; METHOD-NOTES "What the published method cannot
+// do").
+//
+// At a vertex, the level-set and curvature rows A v = b (3x3, scaled to velocity units as in
+// Velocity.h) determine v only in the span of their large singular directions: on a one-ball
+// part of a blob (a sphere) only the normal, on a two-ball part (a surface of revolution) two
+// directions. The rest is invisible in f at that point, but not in a neighbourhood that reaches a
+// part where the blob is less symmetric. So:
+//  1. for each vertex i, fit one rigid velocity field u(x) = c + w x (x - x_i) to the rows of the
+//     fit samples j within radius R of x_i (samples: a subset of the vertices spread at about R/4,
+//     chosen by the caller), with smoothly decaying weights w_ij = (1 - |x_j - x_i|^2/R^2)^2:
+//        minimise  sum_j w_ij |A_j (c + w x (x_j - x_i)) - b_j|^2,
+//     a 6x6 symmetric system in (R w, c) (w scaled by R so both blocks are velocities), solved
+//     with rigidDamping * (its largest eigenvalue) added to the rotation block: where no
+//     rotation is visible the damped solution falls back to a translation;
+//  2. the vertex's velocity is the damped least-squares solution of its own rows with the fitted
+//     rigid velocity u_i = c as prior: argmin |A v - b|^2 + lambda^2 |v - u_i|^2, lambda =
+//     singularValueThreshold * sigma_max (Velocity.h): the rows decide where they can, the
+//     neighbourhood's rigid motion decides the rest, continuously in between.
+// Cost per vertex and step: the samples in the neighbourhood (tens) times a 6x6 accumulation.
+#ifndef SurfaceTracking_RigidCompletion_h
+#define SurfaceTracking_RigidCompletion_h
+
+#include "GridField.h"
+#include "Parallel.h"
+
+#include <vector>
+
+namespace surftrack
+{
+/// For each vertex i, the fit samples j near it and their weights: samples[offsets[i] ..
+/// offsets[i+1]) with weights alongside.
+struct Neighbourhoods
+{
+  std::vector<int> offsets;
+  std::vector<int> samples;
+  std::vector<double> weights;
+  double radius = 0.0; ///< R, length units
+  bool Empty() const { return this->samples.empty(); }
+};
+
+/// Neighbourhoods from candidate lists (for each vertex, the sample ids within radius of it, in
+/// any order; computed by the caller, e.g. with a point locator), weighted by distance.
+Neighbourhoods MakeNeighbourhoods(const std::vector<Vec3>& X,
+  const std::vector<std::vector<int>>& candidates, double radius);
+
+/// The level-set and curvature rows of one vertex (3x3), or invalid.
+struct RowBlock
+{
+  Mat3 A = Mat3::Zero();
+  Vec3 b = Vec3::Zero();
+  bool valid = false;
+};
+
+/// The rigid velocity fitted around each vertex, evaluated at the vertex (#V). Vertices without
+/// valid samples nearby get zero.
+void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>& rows,
+  const Neighbourhoods& neighbourhoods, double rigidDamping, std::vector<Vec3>& fitted,
+  const ParallelFor& parallelFor = SerialFor);
+}
+
+#endif
