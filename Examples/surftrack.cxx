@@ -460,7 +460,8 @@ struct NamedValue
 };
 const NamedValue MethodNames[] = { { "normal", vtkSurfaceTracker::NORMAL_VELOCITY },
   { "total", vtkSurfaceTracker::TOTAL_VELOCITY },
-  { "curvature", vtkSurfaceTracker::CURVATURE_INVARIANCE } };
+  { "curvature", vtkSurfaceTracker::CURVATURE_INVARIANCE },
+  { "rigid", vtkSurfaceTracker::RIGID_COMPLETION } };
 const NamedValue FormulaNames[] = { { "kanatani", vtkSurfaceTracker::KANATANI },
   { "belyaev", vtkSurfaceTracker::BELYAEV } };
 const NamedValue SceneNames[] = { { "rotation", vtkPaperSceneSource::ROTATION },
@@ -514,6 +515,9 @@ struct Options
   double TotalVelocityWeight = 0;
   double CurvatureWeight = 0;
   double SingularThreshold = 0;
+  double NeighbourhoodRadius = 0;
+  double CompletionThreshold = 0;
+  double RigidDamping = 0;
   int FairingIterations = 0;
   double FairingStiffness = 0;
   bool AdaptiveStiffness = false;
@@ -541,6 +545,9 @@ Options DefaultOptions()
   o.TotalVelocityWeight = tracker->GetTotalVelocityWeight();
   o.CurvatureWeight = tracker->GetCurvatureWeight();
   o.SingularThreshold = tracker->GetSingularValueThreshold();
+  o.NeighbourhoodRadius = tracker->GetNeighbourhoodRadius();
+  o.CompletionThreshold = tracker->GetCompletionThreshold();
+  o.RigidDamping = tracker->GetRigidDamping();
   o.FairingIterations = tracker->GetFairingIterations();
   o.FairingStiffness = tracker->GetFairingStiffness();
   o.AdaptiveStiffness = tracker->GetAdaptiveStiffness();
@@ -572,7 +579,7 @@ void PrintUsage(std::ostream& os)
      << ")\n"
         "\n"
         "Tracking:\n"
-        "  --method LIST              normal, total or curvature, or a comma list of them run\n"
+        "  --method LIST              normal, total, curvature or rigid, or a comma list run\n"
         "                             in turn, each into DIR/METHOD/ (default "
      << NameOf(MethodNames, d.Methods.front()) << ")\n"
      << "  --formula NAME             Gaussian curvature: kanatani or belyaev (default "
@@ -586,6 +593,13 @@ void PrintUsage(std::ostream& os)
      << ")\n"
      << "  --singular-threshold S     relative singular-value cut-off, in [0, 1] (default "
      << d.SingularThreshold << ")\n"
+     << "  --neighbourhood-radius R   rigid: neighbourhood radius, in median curvature radii\n"
+     << "                             of the initial surface (default " << d.NeighbourhoodRadius
+     << ")\n"
+     << "  --completion-threshold S   rigid: damping toward the neighbourhood's rigid motion\n"
+     << "                             (default " << d.CompletionThreshold << ")\n"
+     << "  --rigid-damping D          rigid: damping of the fitted rotation (default "
+     << d.RigidDamping << ")\n"
      << "  --fairing-iterations N     fairing passes per step, 0 for none (default "
      << d.FairingIterations << ")\n"
      << "  --fairing-stiffness S      spring stiffness, in [0, 1] (default " << d.FairingStiffness
@@ -773,6 +787,18 @@ Options ParseArguments(int argc, char* argv[])
     else if (arg == "--singular-threshold")
     {
       o.SingularThreshold = ParseDouble(arg, value(), 0.0, 1.0);
+    }
+    else if (arg == "--neighbourhood-radius")
+    {
+      o.NeighbourhoodRadius = ParseDouble(arg, value(), 1e-3);
+    }
+    else if (arg == "--completion-threshold")
+    {
+      o.CompletionThreshold = ParseDouble(arg, value(), 0.0);
+    }
+    else if (arg == "--rigid-damping")
+    {
+      o.RigidDamping = ParseDouble(arg, value(), 0.0, 1.0);
     }
     else if (arg == "--fairing-iterations")
     {
@@ -1102,6 +1128,9 @@ vtkSmartPointer<vtkSurfaceTracker> MakeTracker(const Options& o, int method, con
   tracker->SetTotalVelocityWeight(o.TotalVelocityWeight);
   tracker->SetCurvatureWeight(o.CurvatureWeight);
   tracker->SetSingularValueThreshold(o.SingularThreshold);
+  tracker->SetNeighbourhoodRadius(o.NeighbourhoodRadius);
+  tracker->SetCompletionThreshold(o.CompletionThreshold);
+  tracker->SetRigidDamping(o.RigidDamping);
   tracker->SetFairingIterations(o.FairingIterations);
   tracker->SetFairingStiffness(o.FairingStiffness);
   tracker->SetAdaptiveStiffness(o.AdaptiveStiffness);

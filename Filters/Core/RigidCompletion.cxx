@@ -1,6 +1,5 @@
 #include "RigidCompletion.h"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -87,20 +86,37 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
         r.head<3>() += w * (Y * q[j]);             // (-Y)' q
         r.tail<3>() += w * q[j];
       }
-      N.block<3, 3>(3, 0) = N.block<3, 3>(0, 3).transpose();
-      const double top = Eigen::SelfAdjointEigenSolver<Mat6>(N, Eigen::EigenvaluesOnly)
-                           .eigenvalues()
-                           .maxCoeff();
+      // Eliminate the translation c: what remains, S w' = s (S the Schur complement), is the
+      // rotation information that no translation explains. Filter it with factors
+      // e^2 / (e^2 + mu^2), mu = rigidDamping * (largest eigenvalue of the translation block):
+      // an invisible spin (e ~ 0) falls back to none, a visible one is kept almost unbiased.
+      const Mat3 Nww = N.block<3, 3>(0, 0);
+      const Mat3 Nwc = N.block<3, 3>(0, 3);
+      const Mat3 Ncc = N.block<3, 3>(3, 3);
+      const Eigen::SelfAdjointEigenSolver<Mat3> ecc(Ncc);
+      const double top = ecc.eigenvalues().maxCoeff();
       if (!(top > 0.0) || !std::isfinite(top))
       {
         continue;
       }
-      // Damp the rotation (so that an invisible spin falls back to none) and, for round-off
-      // only, the translation.
-      Mat6 damped = N;
-      damped.diagonal().head<3>().array() += rigidDamping * top;
-      damped.diagonal().tail<3>().array() += 1e-12 * top;
-      const Vec6 theta = damped.ldlt().solve(r);
+      // Ncc^-1 with a round-off floor (a flat neighbourhood does not fix its sliding).
+      const Vec3 inv = ecc.eigenvalues().unaryExpr(
+        [&](double e) { return e / (e * e + 1e-24 * top * top); });
+      const Mat3 NccInv = ecc.eigenvectors() * inv.asDiagonal() * ecc.eigenvectors().transpose();
+      const Mat3 S = Nww - Nwc * NccInv * Nwc.transpose();
+      const Vec3 sRhs = r.head<3>() - Nwc * (NccInv * r.tail<3>());
+      const Eigen::SelfAdjointEigenSolver<Mat3> es(S);
+      const double mu = rigidDamping * top;
+      Vec3 w = Vec3::Zero();
+      for (int k = 0; k < 3; ++k)
+      {
+        const double e = std::max(es.eigenvalues()[k], 0.0);
+        const Vec3 axis = es.eigenvectors().col(k);
+        w += (e / (e * e + mu * mu)) * axis.dot(sRhs) * axis;
+      }
+      Vec6 theta;
+      theta.head<3>() = w;
+      theta.tail<3>() = NccInv * (r.tail<3>() - Nwc.transpose() * w);
       if (theta.allFinite())
       {
         fitted[i] = theta.tail<3>(); // u(x_i) = c

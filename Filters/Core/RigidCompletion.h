@@ -11,9 +11,11 @@
 //     fit samples j within radius R of x_i (samples: a subset of the vertices spread at about R/4,
 //     chosen by the caller), with smoothly decaying weights w_ij = (1 - |x_j - x_i|^2/R^2)^2:
 //        minimise  sum_j w_ij |A_j (c + w x (x_j - x_i)) - b_j|^2,
-//     a 6x6 symmetric system in (R w, c) (w scaled by R so both blocks are velocities), solved
-//     with rigidDamping * (its largest eigenvalue) added to the rotation block: where no
-//     rotation is visible the damped solution falls back to a translation;
+//     a 6x6 symmetric system in (R w, c) (w scaled by R so both blocks are velocities). The
+//     translation is eliminated; the rotation that remains visible (the Schur complement S) is
+//     solved with filter factors e^2/(e^2 + mu^2) on the eigenvalues e of S, mu = rigidDamping *
+//     (largest eigenvalue of the translation block): where no rotation is visible the solution
+//     falls back to a translation, where it is visible it is kept with a bias of (mu/e)^2 only;
 //  2. the vertex's velocity is the damped least-squares solution of its own rows with the fitted
 //     rigid velocity u_i = c as prior: argmin |A v - b|^2 + lambda^2 |v - u_i|^2, lambda =
 //     singularValueThreshold * sigma_max (Velocity.h): the rows decide where they can, the

@@ -4,3 +4,9 @@ foreach (name IN ITEMS TestCoreDerivatives TestCoreCurvature TestCoreVelocity Te
   target_link_libraries(${name} PRIVATE SurfaceTrackingCore)
   add_test(NAME Core.${name} COMMAND ${name})
 endforeach ()
+
+# The VTK module from C++, as a user links it.
+add_executable(TestSurfaceTrackerPipeline TestSurfaceTrackerPipeline.cxx)
+target_link_libraries(TestSurfaceTrackerPipeline PRIVATE SurfaceTracking::Filters VTK::CommonCore
+  VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath)
+add_test(NAME Cxx.TestSurfaceTrackerPipeline COMMAND TestSurfaceTrackerPipeline)
