@@ -164,13 +164,14 @@ void MeshTracker::Velocities(const GridField& f0, const GridField& f1, double dt
     return;
   }
   std::vector<Vec3> fitted;
-  FitRigidVelocities(P, rows, this->Near, options.rigidDamping, fitted, parallelFor);
+  std::vector<double> trust;
+  FitRigidVelocities(P, rows, this->Near, options.rigidDamping, fitted, trust, parallelFor);
   parallelFor(P.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
       if (this->Stat[i] != VertexStatus::OutsideGrid)
       {
-        results[i] = SolveVelocity(samples[i], velocity, fitted[i]);
+        results[i] = SolveVelocity(samples[i], velocity, fitted[i], trust[i]);
       }
     }
   });

@@ -43,31 +43,52 @@ Neighbourhoods MakeNeighbourhoods(const std::vector<Vec3>& X,
 
 void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>& rows,
   const Neighbourhoods& nb, double rigidDamping, std::vector<Vec3>& fitted,
-  const ParallelFor& parallelFor)
+  std::vector<double>& trust, const ParallelFor& parallelFor)
 {
   using Mat6 = Eigen::Matrix<double, 6, 6>;
   using Vec6 = Eigen::Matrix<double, 6, 1>;
   fitted.assign(X.size(), Vec3::Zero());
+  trust.assign(X.size(), 1.0);
   if (nb.Empty())
   {
     return;
   }
-  // Per sample, Q = A'A and q = A'b, shared by every neighbourhood it is in.
+  // Per sample, Q = s A'A and q = s A'b (s its robustness weight), shared by every
+  // neighbourhood it is in.
   std::vector<Mat3> Q(X.size());
   std::vector<Vec3> q(X.size());
-  parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t j = begin; j < end; ++j)
-    {
-      Q[j] = rows[j].valid ? Mat3(rows[j].A.transpose() * rows[j].A) : Mat3::Zero();
-      q[j] = rows[j].valid ? Vec3(rows[j].A.transpose() * rows[j].b) : Vec3::Zero();
-    }
-  });
-  const double invR = 1.0 / nb.radius;
+  auto weigh = [&](const std::vector<double>& robust) {
+    parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t j = begin; j < end; ++j)
+      {
+        Q[j] = rows[j].valid ? Mat3(robust[j] * rows[j].A.transpose() * rows[j].A) : Mat3::Zero();
+        q[j] = rows[j].valid ? Vec3(robust[j] * rows[j].A.transpose() * rows[j].b) : Vec3::Zero();
+      }
+    });
+  };
+  auto fit = [&]() {
   parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      // u(x_j) = c + (R w) x y_j with y_j = (x_j - x_i)/R, i.e. u = M_j theta,
-      // M_j = [-[y_j]x, I], theta = (R w, c).
+      // u(x_j) = c + (rho w) x y_j with y_j = (x_j - x_i)/rho, i.e. u = M_j theta,
+      // M_j = [-[y_j]x, I], theta = (rho w, c).
+      // Rotation is scaled by the neighbourhood's own extent rho (weighted RMS distance), so
+      // that the damping below compares its visibility with that of a generic shape that size.
+      double sumW = 0.0, sumWD2 = 0.0;
+      for (int e = nb.offsets[i]; e < nb.offsets[i + 1]; ++e)
+      {
+        const int j = nb.samples[e];
+        if (rows[j].valid)
+        {
+          sumW += nb.weights[e];
+          sumWD2 += nb.weights[e] * (X[j] - X[i]).squaredNorm();
+        }
+      }
+      if (!(sumWD2 > 0.0))
+      {
+        continue;
+      }
+      const double invRho = std::sqrt(sumW / sumWD2);
       Mat6 N = Mat6::Zero();
       Vec6 r = Vec6::Zero();
       for (int e = nb.offsets[i]; e < nb.offsets[i + 1]; ++e)
@@ -78,7 +99,7 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
           continue;
         }
         const double w = nb.weights[e];
-        const Mat3 Y = Cross((X[j] - X[i]) * invR);
+        const Mat3 Y = Cross((X[j] - X[i]) * invRho);
         const Mat3 QY = Q[j] * Y;
         N.block<3, 3>(0, 0) -= w * (Y * QY);       // (-Y)' Q (-Y) = -Y Q Y
         N.block<3, 3>(0, 3) += w * (Y * Q[j]);     // (-Y)' Q = Y Q
@@ -123,5 +144,45 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
       }
     }
   });
+  };
+
+  // Iteratively reweighted least squares, one reweighting: rows that disagree with the rigid
+  // motion fitted around them (e.g. where the field is not smooth enough for third derivatives,
+  // as on the support sphere r = 1 of a metaball, where they jump) get Cauchy weights
+  // 1 / (1 + (r / s)^2), s = twice the median residual.
+  std::vector<double> robust(X.size(), 1.0);
+  weigh(robust);
+  fit();
+  std::vector<double> residual(X.size(), 0.0);
+  for (size_t j = 0; j < X.size(); ++j)
+  {
+    residual[j] = rows[j].valid ? (rows[j].A * fitted[j] - rows[j].b).norm() : 0.0;
+  }
+  std::vector<double> valid;
+  for (size_t j = 0; j < X.size(); ++j)
+  {
+    if (rows[j].valid && std::isfinite(residual[j]))
+    {
+      valid.push_back(residual[j]);
+    }
+  }
+  if (valid.empty())
+  {
+    return;
+  }
+  std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
+  const double scale = 2.0 * valid[valid.size() / 2];
+  if (!(scale > 0.0))
+  {
+    return;
+  }
+  for (size_t j = 0; j < X.size(); ++j)
+  {
+    const double z = residual[j] / scale;
+    robust[j] = std::isfinite(z) ? 1.0 / (1.0 + z * z) : 0.0;
+  }
+  weigh(robust);
+  fit();
+  trust = robust;
 }
 }

@@ -11,15 +11,21 @@
 //     fit samples j within radius R of x_i (samples: a subset of the vertices spread at about R/4,
 //     chosen by the caller), with smoothly decaying weights w_ij = (1 - |x_j - x_i|^2/R^2)^2:
 //        minimise  sum_j w_ij |A_j (c + w x (x_j - x_i)) - b_j|^2,
-//     a 6x6 symmetric system in (R w, c) (w scaled by R so both blocks are velocities). The
+//     a 6x6 symmetric system in (rho w, c), rho the weighted RMS distance of the samples from
+//     x_i (so both blocks are velocities, and rotation is measured on the neighbourhood's own
+//     scale). The
 //     translation is eliminated; the rotation that remains visible (the Schur complement S) is
 //     solved with filter factors e^2/(e^2 + mu^2) on the eigenvalues e of S, mu = rigidDamping *
 //     (largest eigenvalue of the translation block): where no rotation is visible the solution
 //     falls back to a translation, where it is visible it is kept with a bias of (mu/e)^2 only;
+//     The fit is iteratively reweighted once (Cauchy weights on each sample's residual against
+//     the motion fitted around it), so that rows spoilt where the field is not smooth enough
+//     for third derivatives (a metaball's support sphere r = 1, where they jump) do not pull it;
 //  2. the vertex's velocity is the damped least-squares solution of its own rows with the fitted
-//     rigid velocity u_i = c as prior: argmin |A v - b|^2 + lambda^2 |v - u_i|^2, lambda =
-//     singularValueThreshold * sigma_max (Velocity.h): the rows decide where they can, the
-//     neighbourhood's rigid motion decides the rest, continuously in between.
+//     rigid velocity u_i = c as prior: argmin t_i |A v - b|^2 + lambda^2 |v - u_i|^2, lambda =
+//     completionThreshold * sigma_max (Velocity.h), t_i the robustness weight of its rows: the
+//     rows decide where they can and are trusted, the neighbourhood's rigid motion decides the
+//     rest, continuously in between.
 // Cost per vertex and step: the samples in the neighbourhood (tens) times a 6x6 accumulation.
 #ifndef SurfaceTracking_RigidCompletion_h
 #define SurfaceTracking_RigidCompletion_h
@@ -57,9 +63,11 @@ struct RowBlock
 
 /// The rigid velocity fitted around each vertex, evaluated at the vertex (#V). Vertices without
 /// valid samples nearby get zero.
+/// trust (#V, in (0, 1]): the robustness weight each vertex's rows earned in the fit (1: they
+/// agree with the rigid motion fitted around them).
 void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>& rows,
   const Neighbourhoods& neighbourhoods, double rigidDamping, std::vector<Vec3>& fitted,
-  const ParallelFor& parallelFor = SerialFor);
+  std::vector<double>& trust, const ParallelFor& parallelFor = SerialFor);
 }
 
 #endif

@@ -98,7 +98,8 @@ void SolveDamped(const Eigen::Matrix<double, 6, 3>& A, const Eigen::Matrix<doubl
   r.valid = r.v.allFinite();
 }
 
-VelocityResult SolveVelocity(const FieldSample& s, const VelocityOptions& o, const Vec3& prior)
+VelocityResult SolveVelocity(
+  const FieldSample& s, const VelocityOptions& o, const Vec3& prior, double trust)
 {
   VelocityResult r;
   const double gg = s.jet.g.squaredNorm();
@@ -119,7 +120,8 @@ VelocityResult SolveVelocity(const FieldSample& s, const VelocityOptions& o, con
   const int rows = VelocityRows(s, o, A, b);
   if (o.method == VelocityMethod::RigidCompletion)
   {
-    SolveDamped(A, b, rows, o.completionThreshold, prior, r);
+    // Rows weighted by trust against the prior: the same as damping lambda / sqrt(trust).
+    SolveDamped(A, b, rows, o.completionThreshold / std::sqrt(std::max(trust, 1e-12)), prior, r);
   }
   else
   {

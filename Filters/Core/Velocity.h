@@ -77,8 +77,9 @@ int VelocityRows(const FieldSample& sample, const VelocityOptions& options,
 
 /// Solve for the velocity at a sample. For RigidCompletion, prior is the velocity taken where
 /// the rows say nothing (the fitted rigid velocity); the other methods use 0 there.
-VelocityResult SolveVelocity(
-  const FieldSample& sample, const VelocityOptions& options, const Vec3& prior = Vec3::Zero());
+/// trust in (0, 1] scales the rows against the prior (RigidCompletion only).
+VelocityResult SolveVelocity(const FieldSample& sample, const VelocityOptions& options,
+  const Vec3& prior = Vec3::Zero(), double trust = 1.0);
 
 /// Damped least squares argmin |A v - b|^2 + lambda^2 |v - prior|^2 over the first `rows` rows,
 /// lambda = threshold * sigma_max; fills v, residual, determinacy and rank of the result.

@@ -58,7 +58,8 @@ void TestTranslatingSphere()
   }
   const Neighbourhoods nb = AllWithin(X, 1.5 * r);
   std::vector<Vec3> fitted;
-  FitRigidVelocities(X, rows, nb, 1e-3, fitted);
+  std::vector<double> trust;
+  FitRigidVelocities(X, rows, nb, 1e-3, fitted, trust);
   double worst = 0.0;
   for (const Vec3& f : fitted)
     worst = std::max(worst, (f - u).norm() / u.norm());
