@@ -145,6 +145,37 @@ class AccuracyTest(unittest.TestCase):
         # Measured 7.7 and 3.2.
         self.assertLess(curvature, 0.5 * total)
 
+    def run_rigid(self, scene, method, revolutions=0.25):
+        """Mean error over frames in % of the ball radius, 120 frames per revolution."""
+        p = ScenePipeline(scene, grid=40, frames=120, revolutions=revolutions)
+        p.tracker.SetVelocityMethod(method)
+        p.tracker.SetFairingIterations(0)
+        errors, _ = p.errors_over_time(revolutions)
+        return 100 * errors.mean()
+
+    def test_rigid_completion_tracks_what_per_vertex_rows_cannot(self):
+        rigid = vtkSurfaceTracker.RIGID_COMPLETION
+        curvature = vtkSurfaceTracker.CURVATURE_INVARIANCE
+        rotation = {m: self.run_rigid(vtkPaperSceneSource.ROTATION, m) for m in (curvature, rigid)}
+        screw = {m: self.run_rigid(vtkPaperSceneSource.SCREW, m) for m in (curvature, rigid)}
+        orbit = self.run_rigid(vtkPaperSceneSource.ORBIT, rigid)
+        print(f'\nquarter revolution, mean error % of the ball radius: rotation curvature '
+              f'{rotation[curvature]:.2f}, rigid {rotation[rigid]:.2f}; screw curvature '
+              f'{screw[curvature]:.2f}, rigid {screw[rigid]:.2f}; orbit rigid {orbit:.3f}')
+        # Measured (40^3 grid): rotation 15.8 vs 0.60, screw 16.3 vs 1.12, orbit 0.031.
+        self.assertLess(rotation[rigid], 1.0)
+        self.assertLess(rotation[rigid], 0.1 * rotation[curvature])
+        self.assertLess(screw[rigid], 2.0)
+        self.assertLess(screw[rigid], 0.15 * screw[curvature])
+        # A lone ball: its invisible spin must not be invented.
+        self.assertLess(orbit, 0.1)
+
+    def test_rigid_completion_keeps_translation_exact(self):
+        p = ScenePipeline(vtkPaperSceneSource.TRANSLATION, grid=40, frames=48, revolutions=1.0)
+        p.tracker.SetVelocityMethodToRigidCompletion()
+        errors, _ = p.errors_over_time(1.0)
+        self.assertLess(errors.mean() / p.spacing, 0.01)
+
     def test_formulas_agree(self):
         p = {}
         for formula in (vtkSurfaceTracker.KANATANI, vtkSurfaceTracker.BELYAEV):
