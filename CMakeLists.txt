@@ -71,6 +71,14 @@ if (SURFACETRACKING_WRAP_PYTHON)
     DESTINATION "${surfacetracking_python_destination}/surfacetracking")
 endif ()
 
+# The ParaView plugin wraps the module above for the server manager (no rebuild of its sources).
+# Components, not a bare find_package(ParaView): that one asks for Qt development packages.
+option(SURFACETRACKING_BUILD_PLUGIN "Build the SurfaceTracking ParaView plugin" ON)
+if (SURFACETRACKING_BUILD_PLUGIN)
+  find_package(ParaView REQUIRED COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
+  add_subdirectory(Plugin)
+endif ()
+
 add_subdirectory(Examples)
 if (BUILD_TESTING)
   add_subdirectory(Testing)
