@@ -383,19 +383,31 @@ vtkSmartPointer<vtkPolyData> WithoutNonFinitePoints(vtkPolyData* mesh)
 // one lies within that distance), and for every vertex the samples within radius.
 surftrack::Neighbourhoods MaterialNeighbourhoods(const std::vector<Vec3>& X, double radius)
 {
+  // Non-finite points (kept as given) are neither samples nor fitted; the locator sees them at
+  // a finite stand-in position.
+  std::vector<char> covered(X.size(), 0);
+  Vec3 standIn = Vec3::Zero();
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    if (X[i].allFinite())
+    {
+      standIn = X[i];
+      break;
+    }
+  }
   vtkNew<vtkPoints> all;
   all->SetDataTypeToDouble();
   all->SetNumberOfPoints(static_cast<vtkIdType>(X.size()));
   for (size_t i = 0; i < X.size(); ++i)
   {
-    all->SetPoint(static_cast<vtkIdType>(i), X[i].data());
+    covered[i] = X[i].allFinite() ? 0 : 1;
+    all->SetPoint(static_cast<vtkIdType>(i), (covered[i] ? standIn : X[i]).data());
   }
   vtkNew<vtkPolyData> cloud;
   cloud->SetPoints(all);
   vtkNew<vtkStaticPointLocator> locator;
   locator->SetDataSet(cloud);
   locator->BuildLocator();
-  std::vector<char> covered(X.size(), 0);
   std::vector<int> sampleIds;
   vtkNew<vtkIdList> ids;
   for (size_t i = 0; i < X.size(); ++i)
@@ -425,6 +437,10 @@ surftrack::Neighbourhoods MaterialNeighbourhoods(const std::vector<Vec3>& X, dou
   std::vector<std::vector<int>> candidates(X.size());
   for (size_t i = 0; i < X.size(); ++i)
   {
+    if (!X[i].allFinite() || sampleIds.empty())
+    {
+      continue;
+    }
     sampleLocator->FindPointsWithinRadius(radius, X[i].data(), ids);
     candidates[i].reserve(ids->GetNumberOfIds());
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
@@ -569,6 +585,13 @@ int vtkSurfaceTracker::RequestData(
     in.Structure->GetPointData()->PassData(mesh->GetPointData());
     in.Structure->GetCellData()->PassData(mesh->GetCellData());
     in.InputPoints = points;
+    const auto nonFinitePoints = std::count_if(
+      points.begin(), points.end(), [](const Vec3& x) { return !x.allFinite(); });
+    if (nonFinitePoints > 0)
+    {
+      vtkWarningMacro(<< nonFinitePoints << " points of the surface input have non-finite "
+                                           "coordinates: they stay as given (Status DEGENERATE)");
+    }
     in.Tracker.SetMesh(std::move(points), std::move(triangles));
     in.Tracker.ProjectOntoSurface(frame, this->IsoValue, options, SMPFor);
     if (this->VelocityMethod == RIGID_COMPLETION)
@@ -667,7 +690,7 @@ int vtkSurfaceTracker::RequestData(
           dist = (jet.f - iso) / gnorm;
         }
       }
-      const Vec3 d = X[i] - in.InputPoints[i];
+      const Vec3 d = X[i].allFinite() ? Vec3(X[i] - in.InputPoints[i]) : Vec3::Zero();
       velocity->SetTypedTuple(i, V[i].data());
       displacement->SetTypedTuple(i, d.data());
       normalSpeed->SetValue(i, nspeed);

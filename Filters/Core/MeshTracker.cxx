@@ -48,7 +48,11 @@ void MeshTracker::ProjectOntoSurface(const GridField& field, double iso,
     {
       Vec3 x = this->X[i];
       const ProjectionResult r = ProjectOntoLevelSet(field, iso, x, iterations, tol, maxStep);
-      if (r == ProjectionResult::OutsideGrid)
+      if (!x.allFinite())
+      {
+        this->Stat[i] = VertexStatus::Degenerate; // a non-finite input point stays as given
+      }
+      else if (r == ProjectionResult::OutsideGrid)
       {
         this->Stat[i] = VertexStatus::OutsideGrid;
       }
@@ -137,7 +141,7 @@ void MeshTracker::Velocities(const GridField& f0, const GridField& f1, double dt
       }
       if (!Sample(f0, f1, dt, a, P[i], s))
       {
-        this->Stat[i] = VertexStatus::OutsideGrid;
+        this->Stat[i] = P[i].allFinite() ? VertexStatus::OutsideGrid : VertexStatus::Degenerate;
         continue;
       }
       if (!complete)
@@ -256,7 +260,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
   FairMesh(f1, iso, this->Ring, strength, fairing, this->X, parallelFor);
   for (size_t i = 0; i < this->X.size(); ++i)
   {
-    this->FairDisp[i] = (this->X[i] - before[i]).norm();
+    this->FairDisp[i] = this->X[i].allFinite() ? (this->X[i] - before[i]).norm() : 0.0;
   }
 }
 }

@@ -398,6 +398,35 @@ class BadInputTest(unittest.TestCase):
         self.assertIsNotNone(out.GetPointData().GetArray('Normals'))  # input arrays pass
         assert_all_finite(self, out)
 
+    def test_non_finite_mesh_points(self):
+        for method in (vtkSurfaceTracker.CURVATURE_INVARIANCE, vtkSurfaceTracker.RIGID_COMPLETION):
+            src = sphere_series([0, 0.1, 0.2])
+            tracker, msg = self.tracker_on(src)
+            tracker.SetVelocityMethod(method)
+            sphere = vtkSphereSource()
+            sphere.SetCenter(-0.2, 0, 0)
+            sphere.SetRadius(0.6)
+            sphere.Update()
+            mesh = vtkPolyData()
+            mesh.DeepCopy(sphere.GetOutput())
+            for i in (3, 17):
+                mesh.GetPoints().SetPoint(i, float('nan'), 0.0, float('inf'))
+            tracker.SetSurfaceData(mesh)
+            tracker.UpdateTimeStep(0.2)
+            out = tracker.GetOutput()
+            self.assertTrue(any('non-finite coordinates' in w for w in msg.warnings), msg.warnings)
+            status = point_array(out, 'Status')
+            self.assertEqual(status[3], 2)
+            self.assertEqual(status[17], 2)
+            good = np.isfinite(points(mesh)).all(axis=1)
+            self.assertTrue(np.isfinite(points(out)[good]).all())
+            pd = out.GetPointData()
+            for k in range(pd.GetNumberOfArrays()):
+                self.assertTrue(np.isfinite(vtk_to_numpy(pd.GetArray(k))).all(), pd.GetArrayName(k))
+            # The ball moved by 0.08 along x: the finite points followed.
+            self.assertAlmostEqual(float(np.mean(point_array(out, 'Displacement')[good, 0])), 0.08,
+                                   delta=0.01)
+
     def test_mesh_partly_outside_the_grid_and_in_zero_gradient(self):
         src = sphere_series([0, 0.1, 0.2])
         tracker, msg = self.tracker_on(src)
