@@ -398,6 +398,20 @@ class BadInputTest(unittest.TestCase):
         self.assertIsNotNone(out.GetPointData().GetArray('Normals'))  # input arrays pass
         assert_all_finite(self, out)
 
+    def test_mesh_in_a_zero_gradient_region(self):
+        # The metaball field is constant (-T) outside the ball's support: no gradient there.
+        src = sphere_series([0, 0.1, 0.2])
+        tracker, msg = self.tracker_on(src)
+        sphere = vtkSphereSource()
+        sphere.SetCenter(0.75, 0.75, 0.6)  # more than one support radius plus a stencil away
+        sphere.SetRadius(0.1)
+        tracker.SetSurfaceConnection(sphere.GetOutputPort())
+        tracker.UpdateTimeStep(0.2)
+        out = tracker.GetOutput()
+        self.assertTrue((point_array(out, 'Status') == 2).all())
+        np.testing.assert_array_equal(points(out), points(sphere.GetOutput()))
+        assert_all_finite(self, out)
+
     def test_non_finite_mesh_points(self):
         for method in (vtkSurfaceTracker.CURVATURE_INVARIANCE, vtkSurfaceTracker.RIGID_COMPLETION):
             src = sphere_series([0, 0.1, 0.2])
