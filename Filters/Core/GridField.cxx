@@ -241,7 +241,10 @@ ProjectionResult ProjectOntoLevelSet(const GridField& field, double iso, Vec3& x
     }
     const double gg = jet.g.squaredNorm();
     const double r = jet.f - iso;
-    if (!(gg > 0.0) || !std::isfinite(gg) || !std::isfinite(r))
+    // A gradient that would send the point more than a million capped steps away is round-off
+    // of a constant field, not a direction.
+    if (!(gg > 0.0) || !std::isfinite(gg) || !std::isfinite(r) ||
+      std::abs(r) > 1e6 * maxStep * std::sqrt(gg))
     {
       return ProjectionResult::Degenerate;
     }

@@ -128,6 +128,8 @@ void MeshTracker::Velocities(const GridField& f0, const GridField& f1, double dt
   VelocityOptions velocity = options.velocity;
   velocity.lengthScale = this->Length;
   const bool complete = velocity.method == VelocityMethod::RigidCompletion;
+  VelocityOptions normalOnly = velocity;
+  normalOnly.method = VelocityMethod::Normal;
   results.assign(P.size(), VelocityResult());
   std::vector<FieldSample> samples(complete ? P.size() : 0);
   std::vector<RowBlock> rows(complete ? P.size() : 0);
@@ -149,10 +151,10 @@ void MeshTracker::Velocities(const GridField& f0, const GridField& f1, double dt
         results[i] = SolveVelocity(s, velocity);
         continue;
       }
-      // Rigid completion needs every vertex's rows before any vertex is solved.
+      // Rigid completion needs every vertex's rows before any vertex is solved; a vertex whose
+      // gradient the solve rejects contributes no rows.
       samples[i] = s;
-      const double gg = s.jet.g.squaredNorm();
-      if (gg > 0.0 && std::isfinite(gg))
+      if (SolveVelocity(s, normalOnly).valid)
       {
         Eigen::Matrix<double, 6, 3> A;
         Eigen::Matrix<double, 6, 1> b;

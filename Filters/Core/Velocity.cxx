@@ -103,7 +103,12 @@ VelocityResult SolveVelocity(
 {
   VelocityResult r;
   const double gg = s.jet.g.squaredNorm();
-  if (!AllFinite(s) || !(gg > 0.0) || !std::isfinite(gg))
+  // The gradient must stand out of the round-off of the field's own scale (a constant field's
+  // stencils give |g| ~ 1e-16 |f| / l, which is no direction).
+  const double l = o.lengthScale;
+  const double fieldScale = std::abs(s.jet.f) + s.jet.H.cwiseAbs().maxCoeff() * l * l;
+  if (!AllFinite(s) || !(gg > 0.0) || !std::isfinite(gg) ||
+    !(std::sqrt(gg) * l > 1e-9 * fieldScale))
   {
     return r;
   }
