@@ -42,7 +42,7 @@ bool MakeAxisStencil(double x, double origin, double spacing, int n, int maxOrde
   }
   const int cell = std::clamp(static_cast<int>(std::floor(u)), 0, n - 2);
   s.base = std::clamp(cell - 2, 0, n - StencilSize);
-  LagrangeWeights(u - s.base, s.w);
+  LagrangeWeights(u - s.base, s.w, maxOrder);
   double scale = 1.0;
   for (int d = 1; d <= maxOrder; ++d)
   {
@@ -73,21 +73,15 @@ int ThirdIndex(int i, int j, int k)
   return table[i][j][k];
 }
 
-void LagrangeWeights(double u, std::array<std::array<double, StencilSize>, 4>& w)
+void LagrangeWeights(double u, std::array<std::array<double, StencilSize>, 4>& w, int maxOrder)
 {
-  static const Eigen::Matrix<double, StencilSize, StencilSize> c = LagrangeCoefficients();
-  // Powers of u and the derivative factors p!/(p-d)!.
-  std::array<double, StencilSize> up;
-  up[0] = 1.0;
-  for (int p = 1; p < StencilSize; ++p)
-  {
-    up[p] = up[p - 1] * u;
-  }
-  for (int d = 0; d < 4; ++d)
-  {
-    for (int m = 0; m < StencilSize; ++m)
+  // c(p, m) * p!/(p-d)!: the coefficients of the d-th derivative of each basis polynomial.
+  static const auto derivativeCoefficients = []() {
+    const Eigen::Matrix<double, StencilSize, StencilSize> c = LagrangeCoefficients();
+    std::array<Eigen::Matrix<double, StencilSize, StencilSize>, 4> dc;
+    for (int d = 0; d < 4; ++d)
     {
-      double sum = 0.0;
+      dc[d].setZero();
       for (int p = d; p < StencilSize; ++p)
       {
         double falling = 1.0;
@@ -95,7 +89,25 @@ void LagrangeWeights(double u, std::array<std::array<double, StencilSize>, 4>& w
         {
           falling *= (p - q);
         }
-        sum += c(p, m) * falling * up[p - d];
+        dc[d].row(p - d) = falling * c.row(p);
+      }
+    }
+    return dc;
+  }();
+  std::array<double, StencilSize> up;
+  up[0] = 1.0;
+  for (int p = 1; p < StencilSize; ++p)
+  {
+    up[p] = up[p - 1] * u;
+  }
+  for (int d = 0; d <= maxOrder; ++d)
+  {
+    for (int m = 0; m < StencilSize; ++m)
+    {
+      double sum = 0.0;
+      for (int p = 0; p < StencilSize - d; ++p)
+      {
+        sum += derivativeCoefficients[d](p, m) * up[p];
       }
       w[d][m] = sum;
     }
