@@ -113,7 +113,7 @@ public:
   /// RIGID_COMPLETION: radius of the neighbourhood whose rigid motion completes each vertex's
   /// velocity, in units of the initial surface's median radius of curvature (1 = the radius of
   /// a sphere of the blob's typical curvature). Larger follows rigid motion better and true
-  /// deformation worse. Default 2.5.
+  /// deformation worse. Default 1.5.
   vtkSetClampMacro(NeighbourhoodRadius, double, 1e-3, 1e3);
   vtkGetMacro(NeighbourhoodRadius, double);
   ///@}
@@ -144,8 +144,8 @@ public:
   ///@{
   /// Row weights of the least-squares system. Every row is first scaled to velocity units (the
   /// level-set row by 1/|grad f|, the total-velocity rows by l/|grad f|, the H row by l^2, the K
-  /// row by l^3, with l the local radius of curvature), so weights compare like with like:
-  /// TotalVelocityWeight = CurvatureWeight = LevelSetWeight = 1 is the paper's equal weighting of
+  /// row by l^3, with l the median radius of curvature of the initial surface, GetLengthScale()),
+  /// so weights compare like with like: TotalVelocityWeight = CurvatureWeight = LevelSetWeight = 1 is the paper's equal weighting of
   /// Eq. 11. Defaults: LevelSetWeight 1, TotalVelocityWeight 0.1 (the total-velocity rows assume
   /// translation and are wrong under rotation, so they act as a weak prior where the curvature
   /// rows say nothing), CurvatureWeight 1. TOTAL_VELOCITY uses its rows at weight 1. Negative
@@ -231,7 +231,7 @@ protected:
   bool AdaptiveStiffness = false;
   int ProjectionIterations = 10;
   double StartTime = -1e300;
-  double NeighbourhoodRadius = 2.5;
+  double NeighbourhoodRadius = 1.5;
   double CompletionThreshold = 0.3;
   double RigidDamping = 1e-3;
 

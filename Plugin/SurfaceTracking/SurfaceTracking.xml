@@ -337,11 +337,11 @@
         <DoubleRangeDomain min="0" name="range" />
         <Documentation>
           Weight of the curvature-invariance rows (mean curvature H scaled by l^2, Gaussian
-          curvature K by l^3, l the local radius of curvature). Default 1. Not negative.
+          curvature K by l^3, l the median radius of curvature of the initial surface, see Length Scale). Default 1. Not negative.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty command="SetNeighbourhoodRadius"
-                            default_values="2.5"
+                            default_values="1.5"
                             name="NeighbourhoodRadius"
                             number_of_elements="1">
         <DoubleRangeDomain max="1000" min="0.001" name="range" />
@@ -349,7 +349,7 @@
           Rigid completion: radius of the neighbourhood whose rigid motion completes each
           vertex's velocity, in units of the initial surface's median radius of curvature (see
           Length Scale; 1 = the radius of a sphere of the blob's typical curvature). Larger
-          follows rigid motion better and true deformation worse. In [0.001, 1000]. Default 2.5.
+          follows rigid motion better and true deformation worse. In [0.001, 1000]. Default 1.5.
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"

@@ -162,7 +162,7 @@ class AccuracyTest(unittest.TestCase):
         print(f'\nquarter revolution, mean error % of the ball radius: rotation curvature '
               f'{rotation[curvature]:.2f}, rigid {rotation[rigid]:.2f}; screw curvature '
               f'{screw[curvature]:.2f}, rigid {screw[rigid]:.2f}; orbit rigid {orbit:.3f}')
-        # Measured (40^3 grid): rotation 15.8 vs 0.60, screw 16.3 vs 1.12, orbit 0.031.
+        # Measured (40^3 grid, fairing 0): rotation 15.8 vs 0.74, screw 16.3 vs 1.01, orbit 0.032.
         self.assertLess(rotation[rigid], 1.0)
         self.assertLess(rotation[rigid], 0.1 * rotation[curvature])
         self.assertLess(screw[rigid], 2.0)
