@@ -1,0 +1,54 @@
+/**
+ * ViewerOptions: the command line of surftrack_viewer (what to track, how, and whether to run
+ * interactively or headless), its parser and its help text.
+ */
+#ifndef ViewerOptions_h
+#define ViewerOptions_h
+
+#include "vtkPaperSceneSource.h"
+#include "vtkSurfaceTracker.h"
+
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+/// Bad command line: the program exits with status 2.
+struct UsageError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+struct ViewerOptions
+{
+  int Scene = vtkPaperSceneSource::ROTATION;
+  int Grid = 48;                 ///< metaball field sampled on Grid^3 points
+  int FramesPerRevolution = 120; ///< scene time steps per revolution (per unit time)
+  double Revolutions = 3;        ///< length of the series, in revolutions
+  int Method = vtkSurfaceTracker::RIGID_COMPLETION;
+  bool Checker = false;          ///< colour by the painted checker instead of Determinacy
+  int Width = 960;               ///< window size in screen coordinates
+  int Height = 720;
+  int Frames = -1;        ///< headless: time steps to run before the screenshot; -1 = interactive
+  std::string Screenshot; ///< headless: PNG written after the last step (empty: none)
+  bool Help = false;
+
+  /// --frames or --screenshot given: run, save, exit, in an invisible window.
+  bool Headless() const { return this->Frames >= 0 || !this->Screenshot.empty(); }
+};
+
+/// Parses argv; throws UsageError on a bad command line.
+ViewerOptions ParseViewerOptions(int argc, char* argv[]);
+
+/// The --help text: options with their defaults, the keys and the mouse buttons.
+void PrintViewerUsage(std::ostream& os);
+
+/// "rotation", "translation", ... as on the command line.
+const char* SceneName(int scene);
+
+/// "normal", "total", "curvature", "rigid" as on the command line.
+const char* MethodName(int method);
+
+/// "normal velocity", "total velocity", ... for the on-screen text.
+const char* MethodTitle(int method);
+
+#endif
