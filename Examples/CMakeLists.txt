@@ -14,3 +14,6 @@ vtk_module_autoinit(
   MODULES SurfaceTracking::Filters VTK::CommonCore VTK::CommonDataModel
           VTK::CommonExecutionModel VTK::IOXML VTK::IOXMLParser)
 install(TARGETS surftrack RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# The GLFW viewer (Examples/viewer/README.md).
+add_subdirectory(viewer)
