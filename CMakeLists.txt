@@ -25,7 +25,7 @@ endif ()
 set(surfacetracking_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   FiltersCore FiltersGeneral IOXML IOImage IOLegacy
-  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingUI InteractionStyle
   TestingRendering)
 option(SURFACETRACKING_WRAP_PYTHON "Build the surfacetracking Python package" ON)
 if (SURFACETRACKING_WRAP_PYTHON)
