@@ -29,3 +29,12 @@ set_tests_properties(Plugin.TestPluginRendering PROPERTIES
   ENVIRONMENT "${surfacetracking_plugin_test_env};PV_PLUGIN_PATH=${SURFACETRACKING_PLUGIN_DIR}"
   LABELS plugin
   TIMEOUT 60)
+
+# A .pvd series through ParaView's PVD reader: one frame per step forward, a restart backward.
+add_test(NAME Plugin.TestPluginPVDSeries
+  COMMAND "${SURFACETRACKING_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginPVDSeries.py")
+set_tests_properties(Plugin.TestPluginPVDSeries PROPERTIES
+  ENVIRONMENT
+    "PYTHONPATH=${SURFACETRACKING_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1;SURFACETRACKING_PLUGIN=${SURFACETRACKING_PLUGIN_DIR}/SurfaceTracking.so"
+  LABELS plugin
+  TIMEOUT 60)
