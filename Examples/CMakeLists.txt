@@ -17,3 +17,6 @@ install(TARGETS surftrack RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # The GLFW viewer (Examples/viewer/README.md).
 add_subdirectory(viewer)
+
+# The step-cost benchmark (Examples/BENCHMARK.md).
+add_subdirectory(benchmark)

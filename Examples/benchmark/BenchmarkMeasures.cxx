@@ -1,0 +1,485 @@
+#include "BenchmarkMeasures.h"
+
+#include "vtkSurfaceTracker.h"
+
+#include "vtkFlyingEdges3D.h"
+#include "vtkIdList.h"
+#include "vtkImageAlgorithm.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace surftrack_benchmark
+{
+namespace
+{
+using surftrack::GridField;
+using surftrack::MeshTracker;
+using surftrack::TrackerOptions;
+using surftrack::Vec3;
+using surftrack::VelocityMethod;
+using surftrack::VertexStatus;
+using Clock = std::chrono::steady_clock;
+
+double Ms(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+// User + system CPU time of the whole process (every thread, finished ones included), ms.
+double ProcessCpuMs()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return 1e3 * (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+    1e-3 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// Fit samples spread at radius/4, and for every vertex the samples within radius: the same
+// construction as vtkSurfaceTracker's (MaterialNeighbourhoods in vtkSurfaceTracker.cxx, which
+// is not public), so that the rigid runs here are the filter's.
+surftrack::Neighbourhoods MaterialNeighbourhoods(const std::vector<Vec3>& X, double radius)
+{
+  vtkNew<vtkPoints> all;
+  all->SetDataTypeToDouble();
+  all->SetNumberOfPoints(static_cast<vtkIdType>(X.size()));
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    all->SetPoint(static_cast<vtkIdType>(i), X[i].data());
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(all);
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(cloud);
+  locator->BuildLocator();
+  std::vector<char> covered(X.size(), 0);
+  std::vector<int> sampleIds;
+  vtkNew<vtkIdList> ids;
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    if (covered[i])
+    {
+      continue;
+    }
+    sampleIds.push_back(static_cast<int>(i));
+    locator->FindPointsWithinRadius(0.25 * radius, X[i].data(), ids);
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      covered[ids->GetId(k)] = 1;
+    }
+  }
+  vtkNew<vtkPoints> samplePoints;
+  samplePoints->SetDataTypeToDouble();
+  for (int j : sampleIds)
+  {
+    samplePoints->InsertNextPoint(X[j].data());
+  }
+  vtkNew<vtkPolyData> sampleCloud;
+  sampleCloud->SetPoints(samplePoints);
+  vtkNew<vtkStaticPointLocator> sampleLocator;
+  sampleLocator->SetDataSet(sampleCloud);
+  sampleLocator->BuildLocator();
+  std::vector<std::vector<int>> candidates(X.size());
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    sampleLocator->FindPointsWithinRadius(radius, X[i].data(), ids);
+    candidates[i].reserve(ids->GetNumberOfIds());
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      candidates[i].push_back(sampleIds[ids->GetId(k)]);
+    }
+  }
+  return surftrack::MakeNeighbourhoods(X, candidates, radius);
+}
+
+// Serves already sampled frames as a temporal vtkImageData source (no work per request but a
+// shallow copy), for the vtkSurfaceTracker runs.
+class FrameServer : public vtkImageAlgorithm
+{
+public:
+  static FrameServer* New();
+  vtkTypeMacro(FrameServer, vtkImageAlgorithm);
+  void SetFrames(const Frames* frames)
+  {
+    this->Source = frames;
+    this->Modified();
+  }
+
+protected:
+  FrameServer() { this->SetNumberOfInputPorts(0); }
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**,
+    vtkInformationVector* out) override
+  {
+    vtkInformation* info = out->GetInformationObject(0);
+    const GridField& f = this->Source->fields.front();
+    const auto& d = f.Dimensions();
+    const int extent[6] = { 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1 };
+    info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+    info->Set(vtkDataObject::ORIGIN(), f.Origin().data(), 3);
+    info->Set(vtkDataObject::SPACING(), f.Spacing().data(), 3);
+    const std::vector<double>& t = this->Source->times;
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), t.data(), static_cast<int>(t.size()));
+    const double range[2] = { t.front(), t.back() };
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+    vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_DOUBLE, 1);
+    return 1;
+  }
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  {
+    vtkInformation* info = out->GetInformationObject(0);
+    const std::vector<double>& t = this->Source->times;
+    double requested = t.front();
+    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      requested = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    }
+    size_t k = 0;
+    for (size_t j = 1; j < t.size(); ++j)
+    {
+      if (std::abs(t[j] - requested) < std::abs(t[k] - requested))
+      {
+        k = j;
+      }
+    }
+    vtkImageData* output = vtkImageData::GetData(out);
+    output->ShallowCopy(WrapAsImage(this->Source->fields[k]));
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t[k]);
+    return 1;
+  }
+
+private:
+  const Frames* Source = nullptr;
+};
+vtkStandardNewMacro(FrameServer);
+}
+
+std::string Backend::Label() const
+{
+  return this->name == "Sequential" ? this->name : this->name + "-" + std::to_string(this->threads);
+}
+
+bool UseBackend(const Backend& backend)
+{
+  if (!vtkSMPTools::SetBackend(backend.name.c_str()))
+  {
+    return false;
+  }
+  vtkSMPTools::Initialize(backend.threads);
+  return backend.name == vtkSMPTools::GetBackend();
+}
+
+void SMPFor(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) {
+    body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
+  });
+}
+
+TrackerOptions DefaultOptions(VelocityMethod method, int fairingIterations)
+{
+  // The filter's defaults, read from it (they may change), as vtkSurfaceTracker passes them on.
+  vtkNew<vtkSurfaceTracker> filter;
+  TrackerOptions options;
+  options.velocity.method = method;
+  options.velocity.formula =
+    static_cast<surftrack::CurvatureFormula>(filter->GetCurvatureFormula());
+  options.velocity.levelSetWeight = filter->GetLevelSetWeight();
+  options.velocity.totalVelocityWeight = filter->GetTotalVelocityWeight();
+  options.velocity.curvatureWeight = filter->GetCurvatureWeight();
+  options.velocity.singularValueThreshold = filter->GetSingularValueThreshold();
+  options.velocity.completionThreshold = filter->GetCompletionThreshold();
+  options.fairing.iterations = fairingIterations;
+  options.fairing.projectionIterations = filter->GetProjectionIterations();
+  options.fairingStiffness = filter->GetFairingStiffness();
+  options.adaptiveStiffness = filter->GetAdaptiveStiffness();
+  options.rigidDamping = filter->GetRigidDamping();
+  return options;
+}
+
+const char* MethodName(VelocityMethod method)
+{
+  switch (method)
+  {
+    case VelocityMethod::Normal:
+      return "normal";
+    case VelocityMethod::TotalVelocity:
+      return "total";
+    case VelocityMethod::CurvatureInvariance:
+      return "curvature";
+    case VelocityMethod::RigidCompletion:
+      return "rigid";
+  }
+  return "?";
+}
+
+MeshTracker StartTracker(const GridField& frame0, const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles, bool rigid)
+{
+  MeshTracker tracker;
+  tracker.SetMesh(points, triangles);
+  const TrackerOptions options = DefaultOptions(VelocityMethod::CurvatureInvariance, 10);
+  tracker.ProjectOntoSurface(frame0, 0.0, options, SMPFor);
+  if (rigid)
+  {
+    vtkNew<vtkSurfaceTracker> filter;
+    tracker.SetNeighbourhoods(MaterialNeighbourhoods(tracker.Points(),
+      filter->GetNeighbourhoodRadius() * tracker.LengthScale()));
+  }
+  return tracker;
+}
+
+TrackRun Track(const MeshTracker& start, const Frames& frames, const TrackerOptions& options,
+  int warmup, int steps, int threads)
+{
+  TrackRun run;
+  MeshTracker tracker = start;
+  double cpu = 0.0, wall = 0.0;
+  for (int k = 0; k < warmup + steps; ++k)
+  {
+    if (k == warmup)
+    {
+      run.beforeFirstTimed = tracker;
+    }
+    const double dt = frames.times[k + 1] - frames.times[k];
+    const double c0 = ProcessCpuMs();
+    const Clock::time_point t0 = Clock::now();
+    tracker.Step(frames.fields[k], frames.fields[k + 1], dt, 0.0, options, SMPFor);
+    const Clock::time_point t1 = Clock::now();
+    const double c1 = ProcessCpuMs();
+    if (k >= warmup)
+    {
+      run.stepMs.push_back(Ms(t0, t1));
+      cpu += c1 - c0;
+      wall += Ms(t0, t1);
+    }
+  }
+  run.cpuShare = cpu / (wall * threads);
+  run.points = tracker.Points();
+  return run;
+}
+
+PhaseTimes SplitPhases(const MeshTracker& state, const Frames& frames, int step,
+  const TrackerOptions& options, int repetitions)
+{
+  using surftrack::FieldSample;
+  using surftrack::VelocityResult;
+  const GridField& f0 = frames.fields[step];
+  const GridField& f1 = frames.fields[step + 1];
+  const double dt = frames.times[step + 1] - frames.times[step];
+  const std::vector<Vec3>& X = state.Points();
+  const std::vector<VertexStatus>& status = state.Status();
+  const size_t n = X.size();
+  surftrack::VelocityOptions velocity = options.velocity;
+  velocity.lengthScale = state.LengthScale();
+  const bool rigid = velocity.method == VelocityMethod::RigidCompletion;
+  // MeshTracker.cxx's projection settings: steps of at most 4 cells, tolerance 1e-9 cells.
+  const double maxStep = 4.0 * f1.MeanSpacing();
+  surftrack::FairingOptions fairing = options.fairing;
+  fairing.maxProjectionStep = maxStep;
+  fairing.projectionTolerance = std::min(fairing.projectionTolerance, 1e-9 * f1.MeanSpacing());
+
+  std::vector<FieldSample> samples(n);
+  std::vector<char> sampled(n);
+  auto sample = [&](double a, const std::vector<Vec3>& P) {
+    SMPFor(n, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        sampled[i] = status[i] != VertexStatus::OutsideGrid &&
+          MeshTracker::Sample(f0, f1, dt, a, P[i], samples[i]);
+      }
+    });
+  };
+  auto solve = [&](const std::vector<Vec3>& P, std::vector<VelocityResult>& results) {
+    results.assign(n, VelocityResult());
+    std::vector<Vec3> fitted(n, Vec3::Zero());
+    std::vector<double> trust(n, 1.0);
+    if (rigid)
+    {
+      surftrack::VelocityOptions normalOnly = velocity; // rows only where the solve accepts g
+      normalOnly.method = VelocityMethod::Normal;
+      std::vector<surftrack::RowBlock> rows(n);
+      SMPFor(n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i)
+        {
+          if (sampled[i] && surftrack::SolveVelocity(samples[i], normalOnly).valid)
+          {
+            Eigen::Matrix<double, 6, 3> A;
+            Eigen::Matrix<double, 6, 1> b;
+            surftrack::VelocityRows(samples[i], velocity, A, b);
+            rows[i].A = A.topRows<3>();
+            rows[i].b = b.head<3>();
+            rows[i].valid = rows[i].A.allFinite() && rows[i].b.allFinite();
+          }
+        }
+      });
+      surftrack::FitRigidVelocities(P, rows, state.GetNeighbourhoods(), options.rigidDamping,
+        fitted, trust, SMPFor);
+    }
+    SMPFor(n, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        if (sampled[i])
+        {
+          results[i] = surftrack::SolveVelocity(samples[i], velocity, fitted[i], trust[i]);
+        }
+      }
+    });
+  };
+
+  std::vector<double> derivatives, solves, projections, fairings;
+  std::vector<VelocityResult> r0, rh;
+  for (int rep = 0; rep < repetitions; ++rep)
+  {
+    const Clock::time_point t0 = Clock::now();
+    sample(0.0, X);
+    const Clock::time_point t1 = Clock::now();
+    solve(X, r0);
+    const Clock::time_point t2 = Clock::now();
+    std::vector<Vec3> xh = X;
+    for (size_t i = 0; i < n; ++i)
+    {
+      if (r0[i].valid)
+      {
+        xh[i] += 0.5 * dt * r0[i].v;
+      }
+    }
+    const Clock::time_point t3 = Clock::now();
+    sample(0.5, xh);
+    const Clock::time_point t4 = Clock::now();
+    solve(xh, rh);
+    const Clock::time_point t5 = Clock::now();
+    std::vector<Vec3> x1 = X;
+    std::vector<char> moving(n, 0);
+    SMPFor(n, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        if (status[i] == VertexStatus::OutsideGrid || !r0[i].valid || !rh[i].valid)
+        {
+          continue;
+        }
+        Vec3 x = X[i] + dt * rh[i].v;
+        const surftrack::ProjectionResult pr = surftrack::ProjectOntoLevelSet(f1, 0.0, x,
+          options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
+        if (pr == surftrack::ProjectionResult::Converged ||
+          pr == surftrack::ProjectionResult::NotConverged)
+        {
+          x1[i] = x;
+          moving[i] = 1;
+        }
+      }
+    });
+    const Clock::time_point t6 = Clock::now();
+    std::vector<double> strength(n);
+    for (size_t i = 0; i < n; ++i)
+    {
+      strength[i] = moving[i] ? options.fairingStiffness : 0.0;
+    }
+    const Clock::time_point t7 = Clock::now();
+    if (fairing.iterations > 0)
+    {
+      surftrack::FairMesh(f1, 0.0, state.Rings(), strength, fairing, x1, SMPFor);
+    }
+    const Clock::time_point t8 = Clock::now();
+    derivatives.push_back(Ms(t0, t1) + Ms(t3, t4));
+    solves.push_back(Ms(t1, t2) + Ms(t4, t5));
+    projections.push_back(Ms(t5, t6));
+    fairings.push_back(Ms(t7, t8));
+  }
+  PhaseTimes p;
+  p.derivatives = Median(derivatives);
+  p.solve = Median(solves);
+  p.projection = Median(projections);
+  p.fairing = Median(fairings);
+  return p;
+}
+
+std::vector<double> TimeFlyingEdges(const Frames& frames, int first, int last)
+{
+  std::vector<double> ms;
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  for (int k = first; k < last; ++k)
+  {
+    contour->SetInputData(WrapAsImage(frames.fields[k]));
+    const Clock::time_point t0 = Clock::now();
+    contour->Update();
+    const Clock::time_point t1 = Clock::now();
+    ms.push_back(Ms(t0, t1));
+  }
+  return ms;
+}
+
+FilterRun TrackWithFilter(const Frames& frames, VelocityMethod method, int fairingIterations,
+  int warmup, int steps)
+{
+  FilterRun run;
+  vtkNew<FrameServer> server;
+  server->SetFrames(&frames);
+  vtkNew<vtkSurfaceTracker> tracker;
+  tracker->SetInputConnection(server->GetOutputPort());
+  tracker->SetVelocityMethod(static_cast<int>(method));
+  tracker->SetFairingIterations(fairingIterations);
+  tracker->UpdateTimeStep(frames.times[0]); // the initial contour and projection
+  for (int k = 1; k <= warmup + steps; ++k)
+  {
+    const Clock::time_point t0 = Clock::now();
+    tracker->UpdateTimeStep(frames.times[k]);
+    const Clock::time_point t1 = Clock::now();
+    if (k > warmup)
+    {
+      run.stepMs.push_back(Ms(t0, t1));
+    }
+  }
+  vtkPolyData* output = tracker->GetOutput();
+  run.points.resize(output->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < output->GetNumberOfPoints(); ++i)
+  {
+    output->GetPoint(i, run.points[i].data());
+  }
+  return run;
+}
+
+double Median(std::vector<double> values)
+{
+  if (values.empty())
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  std::sort(values.begin(), values.end());
+  const size_t m = values.size() / 2;
+  return values.size() % 2 ? values[m] : 0.5 * (values[m - 1] + values[m]);
+}
+
+double MaxDifference(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
+{
+  if (a.size() != b.size())
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  double d = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    d = std::max(d, (a[i] - b[i]).cwiseAbs().maxCoeff());
+  }
+  return d;
+}
+}

@@ -1,0 +1,254 @@
+#include "BenchmarkScenes.h"
+
+#include "vtkMetaballField.h"
+#include "vtkPaperSceneSource.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFlyingEdges3D.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace surftrack_benchmark
+{
+namespace
+{
+using surftrack::GridField;
+using surftrack::Vec3;
+
+// Half-width of the cube holding the balls' rest centres, in sigma.
+constexpr double BallsHalfWidth = 3.5;
+// Largest per-ball motion amplitude and radius, in sigma.
+constexpr double BallsAmplitude = 0.3;
+constexpr double BallsMaxRadius = 1.2;
+
+// A fixed linear congruential generator (the same scene on every machine and library).
+struct Lcg
+{
+  std::uint64_t state = 0x2545F4914F6CDD1DULL;
+  double Uniform(double lo, double hi)
+  {
+    this->state = this->state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(this->state >> 11) * 0x1.0p-53;
+  }
+};
+
+struct Ball
+{
+  Vec3 centre, amplitude;
+  double radius, phase;
+};
+
+std::vector<Ball> BallsScene()
+{
+  Lcg random;
+  std::vector<Ball> balls(BallCount);
+  for (Ball& b : balls)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      b.centre[a] = random.Uniform(-BallsHalfWidth, BallsHalfWidth);
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      b.amplitude[a] = random.Uniform(-BallsAmplitude, BallsAmplitude) / std::sqrt(3.0);
+    }
+    b.radius = random.Uniform(0.8, BallsMaxRadius);
+    b.phase = random.Uniform(0.0, 1.0);
+  }
+  return balls;
+}
+
+// The balls at time t: centre + amplitude sin(2 pi (t + phase)), with Radius and Weight arrays.
+vtkSmartPointer<vtkPolyData> BallsAt(const std::vector<Ball>& balls, double t)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName("Radius");
+  vtkNew<vtkDoubleArray> weight;
+  weight->SetName("Weight");
+  vtkNew<vtkCellArray> verts;
+  for (const Ball& b : balls)
+  {
+    const Vec3 p = b.centre + std::sin(2.0 * M_PI * (t + b.phase)) * b.amplitude;
+    verts->InsertNextCell(1);
+    verts->InsertCellPoint(points->InsertNextPoint(p.data()));
+    radius->InsertNextValue(b.radius);
+    weight->InsertNextValue(1.0);
+  }
+  auto particles = vtkSmartPointer<vtkPolyData>::New();
+  particles->SetPoints(points);
+  particles->SetVerts(verts);
+  particles->GetPointData()->AddArray(radius);
+  particles->GetPointData()->AddArray(weight);
+  return particles;
+}
+
+GridField FieldOf(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  vtkDoubleArray* values = vtkDoubleArray::SafeDownCast(image->GetPointData()->GetScalars());
+  if (!values)
+  {
+    throw std::runtime_error("vtkMetaballField gave no double scalars");
+  }
+  const double* v = values->GetPointer(0);
+  return GridField({ dims[0], dims[1], dims[2] }, Vec3(origin[0], origin[1], origin[2]),
+    Vec3(spacing[0], spacing[1], spacing[2]),
+    std::vector<double>(v, v + values->GetNumberOfValues()));
+}
+}
+
+bool ParseConfig(const std::string& name, SceneConfig& config)
+{
+  const size_t dash = name.find('-');
+  if (dash == std::string::npos)
+  {
+    return false;
+  }
+  config.name = name;
+  config.scene = name.substr(0, dash);
+  if (config.scene != "rotation" && config.scene != "balls")
+  {
+    return false;
+  }
+  std::string rest = name.substr(dash + 1);
+  bool wide = false;
+  const std::string suffix = "-wide";
+  if (rest.size() > suffix.size() &&
+    rest.compare(rest.size() - suffix.size(), suffix.size(), suffix) == 0)
+  {
+    wide = true;
+    rest.resize(rest.size() - suffix.size());
+  }
+  if (rest.empty() || rest.find_first_not_of("0123456789") != std::string::npos)
+  {
+    return false;
+  }
+  config.grid = std::stoi(rest);
+  config.pad = wide ? config.grid / 2 : 0;
+  return config.grid >= 16 && config.grid <= 2048;
+}
+
+double Frames::MegaBytes() const
+{
+  double bytes = 0.0;
+  for (const GridField& f : this->fields)
+  {
+    bytes += 8.0 * f.Values().size();
+  }
+  return bytes / (1024.0 * 1024.0);
+}
+
+void AppendFrames(const SceneConfig& config, int first, int count, Frames& frames)
+{
+  vtkNew<vtkPaperSceneSource> paper;
+  paper->SetSceneToRotation();
+  paper->SetFramesPerRevolution(FramesPerUnitTime);
+  paper->SetRevolutions(1.0);
+  const std::vector<Ball> balls = BallsScene();
+
+  // The scene's own box, sampled on grid^3 points, then padded by pad samples per side.
+  double bounds[6];
+  if (config.scene == "rotation")
+  {
+    paper->GetSuggestedBounds(bounds);
+  }
+  else
+  {
+    const double h = BallsHalfWidth + BallsAmplitude + BallsMaxRadius + 0.1;
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = -h;
+      bounds[2 * a + 1] = h;
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    const double spacing = (bounds[2 * a + 1] - bounds[2 * a]) / (config.grid - 1);
+    bounds[2 * a] -= config.pad * spacing;
+    bounds[2 * a + 1] += config.pad * spacing;
+  }
+  vtkNew<vtkMetaballField> field;
+  field->SetModelBounds(bounds);
+  const int n = config.Dimension();
+  field->SetSampleDimensions(n, n, n);
+  field->SetThreshold(paper->GetSuggestedThreshold());
+
+  for (int k = first; k < first + count; ++k)
+  {
+    const double t = static_cast<double>(k) / FramesPerUnitTime;
+    if (config.scene == "rotation")
+    {
+      paper->UpdateTimeStep(t);
+      field->SetInputData(paper->GetOutput());
+    }
+    else
+    {
+      field->SetInputData(BallsAt(balls, t));
+    }
+    field->Update();
+    frames.fields.push_back(FieldOf(field->GetOutput()));
+    frames.times.push_back(t);
+    field->GetOutput()->ReleaseData(); // copied: free it before sampling the next frame
+  }
+}
+
+vtkSmartPointer<vtkImageData> WrapAsImage(const GridField& field)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  const auto& d = field.Dimensions();
+  image->SetDimensions(d[0], d[1], d[2]);
+  image->SetOrigin(field.Origin().data());
+  image->SetSpacing(field.Spacing().data());
+  vtkNew<vtkDoubleArray> values;
+  values->SetName("Metaball");
+  // save = 1: VTK reads the field's own samples and never frees them (nothing writes to them).
+  values->SetArray(const_cast<double*>(field.Values().data()),
+    static_cast<vtkIdType>(field.Values().size()), 1);
+  image->GetPointData()->SetScalars(values);
+  return image;
+}
+
+void ContourMesh(const GridField& field, std::vector<Vec3>& points,
+  std::vector<std::array<int, 3>>& triangles)
+{
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(WrapAsImage(field));
+  contour->SetValue(0, 0.0);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+  contour->Update();
+  vtkPolyData* mesh = contour->GetOutput();
+  points.resize(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    mesh->GetPoint(i, points[i].data());
+  }
+  triangles.clear();
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    if (npts == 3)
+    {
+      triangles.push_back(
+        { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+    }
+  }
+}
+}

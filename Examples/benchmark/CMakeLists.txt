@@ -1,0 +1,24 @@
+# surftrack_benchmark: the cost of a tracking step against vtkFlyingEdges3D (Examples/BENCHMARK.md).
+# It times the core (SurfaceTrackingCore, linked directly for MeshTracker and its phases) and the
+# VTK filter (SurfaceTracking::Filters) on frames sampled by vtkMetaballField.
+add_executable(surftrack_benchmark
+  surftrack_benchmark.cxx
+  BenchmarkMeasures.cxx
+  BenchmarkScenes.cxx)
+target_link_libraries(surftrack_benchmark
+  PRIVATE
+    SurfaceTrackingCore
+    SurfaceTracking::Filters
+    VTK::CommonCore
+    VTK::CommonDataModel
+    VTK::CommonExecutionModel
+    VTK::FiltersCore)
+vtk_module_autoinit(
+  TARGETS surftrack_benchmark
+  MODULES SurfaceTracking::Filters VTK::CommonCore VTK::CommonDataModel
+          VTK::CommonExecutionModel VTK::FiltersCore)
+
+# A few seconds: every backend gives the same mesh, and the filter agrees (no timing checked).
+if (BUILD_TESTING)
+  add_test(NAME Benchmark.Smoke COMMAND surftrack_benchmark --quick --smoke)
+endif ()

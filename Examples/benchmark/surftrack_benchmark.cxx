@@ -1,0 +1,895 @@
+/**
+ * surftrack_benchmark: the cost of one tracking step, against re-extracting the surface.
+ *
+ * For each configuration (a scene on a grid, BenchmarkScenes.h) it samples every frame first,
+ * contours frame 0 with vtkFlyingEdges3D as the initial mesh, then, for each vtkSMPTools backend
+ * (Sequential, STDThread with 1 and with 2 threads):
+ *  - times vtkFlyingEdges3D on the timed frames (what users do today, every frame);
+ *  - times MeshTracker::Step per velocity method (normal, total, curvature, rigid) with 10
+ *    fairing iterations, and curvature with 0, as the median over the timed steps after warm-up;
+ *  - splits each step into phases (BenchmarkMeasures.h says how);
+ *  - compares the final mesh with the first backend's (thread-count identity);
+ * and, on the last backend, the same run through vtkSurfaceTracker (the filter's own per-frame
+ * cost on top of the step, and a check that the benchmark's core runs are the filter's).
+ * Each configuration runs in a child process, so that its peak memory (getrusage ru_maxrss) is
+ * its own. Prints tables and the targets of the performance issue; --csv writes every row.
+ * Run `surftrack_benchmark --help` for the options.
+ */
+#include "BenchmarkMeasures.h"
+#include "BenchmarkScenes.h"
+
+#include "vtkSMPTools.h"
+#include "vtkVersion.h"
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace
+{
+using namespace surftrack_benchmark;
+using surftrack::VelocityMethod;
+constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+
+const char* const Usage = R"(usage: surftrack_benchmark [options]
+
+Times one tracking step (surftrack::MeshTracker::Step on precomputed frames) per velocity
+method, split into phases, against vtkFlyingEdges3D on the same frames, for vtkSMPTools
+backends Sequential, STDThread with 1 and with 2 threads; checks that the tracked meshes are
+identical between backends; prints tables and the targets; writes CSV.
+
+Options:
+  --quick             small configurations, 2 steps, curvature only on backends other
+                      than the last above 2000 vertices (under a minute)
+  --smoke             a few seconds: rotation-32, curvature and rigid, 2 steps; exit status 1
+                      unless every backend gives the same mesh and the filter agrees
+  --configs LIST      comma list of SCENE-N or SCENE-N-wide, SCENE rotation or balls
+                      (default: rotation-32,rotation-64,rotation-128,rotation-256,
+                      rotation-128-wide,rotation-256-wide,balls-64,balls-128,balls-256,
+                      rotation-512)
+                      SCENE-N-wide: the spacing of SCENE-N on a 2N^3 grid (same mesh)
+  --methods LIST      of normal,total,curvature,rigid (default all; curvature also runs
+                      without fairing)
+  --backends LIST     of seq, std1, std2, stdN (default seq,std1,std2); the first is the
+                      reference of the identity check, the last also runs the filter
+  --steps N           timed steps per run (default 5; 3 above 150k vertices or from 512^3;
+                      quick 2)
+  --warmup N          untimed steps before them (default 1)
+  --full-matrix       every method on every backend (default: above 40000 vertices only
+                      curvature runs on backends other than the last)
+  --fairing N         fairing iterations of every run, and no unfaired curvature run
+                      (default 10, and curvature also with 0)
+  --no-filter         skip the vtkSurfaceTracker runs (e.g. to profile MeshTracker::Step)
+  --no-fork           run the configurations in this process (for profilers; the peak
+                      memory is then the largest so far)
+  --csv FILE          write every row as CSV
+  --help              this text
+)";
+
+struct UsageError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+struct Settings
+{
+  std::vector<std::string> configs;
+  std::vector<VelocityMethod> methods = { VelocityMethod::Normal, VelocityMethod::TotalVelocity,
+    VelocityMethod::CurvatureInvariance, VelocityMethod::RigidCompletion };
+  std::vector<Backend> backends = { { "Sequential", 1 }, { "STDThread", 1 }, { "STDThread", 2 } };
+  int steps = -1;
+  int warmup = 1;
+  int fairing = -1; ///< -1: 10, and curvature also with 0
+  bool filter = true;
+  bool fork = true;
+  bool fullMatrix = false;
+  bool smoke = false;
+  bool quick = false;
+  std::string csv;
+};
+
+// One measured run: a configuration, a backend, a method and a fairing setting.
+struct Row
+{
+  std::string config, backend, method;
+  int grid = 0, vertices = 0, triangles = 0, threads = 1, fairing = 0, steps = 0, warmup = 0;
+  double msMedian = NaN, msMin = NaN, msMax = NaN, vertexStepsPerSecond = NaN;
+  double feMs = NaN, trackerOverFe = NaN;
+  double derivatives = NaN, solve = NaN, projection = NaN, fairingMs = NaN;
+  double filterMs = NaN, filterOverFe = NaN, filterDiff = NaN;
+  double diffVsFirst = NaN;
+  double cpuShare = NaN;
+  double framesMB = NaN, peakMB = NaN;
+
+  // The numeric columns after the first ten, in CSV order (one list for writing and reading).
+  std::array<double*, 17> Numbers()
+  {
+    return { &this->msMedian, &this->msMin, &this->msMax, &this->vertexStepsPerSecond, &this->feMs,
+      &this->trackerOverFe, &this->derivatives, &this->solve, &this->projection, &this->fairingMs,
+      &this->filterMs, &this->filterOverFe, &this->filterDiff, &this->diffVsFirst, &this->cpuShare,
+      &this->framesMB, &this->peakMB };
+  }
+
+  static const char* Header()
+  {
+    return "config,grid_points_per_axis,vertices,triangles,backend,threads,method,"
+           "fairing_iterations,timed_steps,warmup_steps,ms_per_step_median,ms_per_step_min,"
+           "ms_per_step_max,vertex_steps_per_s,flying_edges_ms_median,tracker_over_flying_edges,"
+           "phase_derivatives_ms,phase_solve_ms,phase_projection_ms,phase_fairing_ms,"
+           "filter_ms_per_step_median,filter_over_flying_edges,filter_vs_core_max_diff,"
+           "max_diff_vs_first_backend,cpu_share,frames_mb,peak_rss_mb";
+  }
+  std::string Csv() const
+  {
+    std::ostringstream s;
+    s << std::setprecision(10) << this->config << ',' << this->grid << ',' << this->vertices << ','
+      << this->triangles << ',' << this->backend << ',' << this->threads << ',' << this->method
+      << ',' << this->fairing << ',' << this->steps << ',' << this->warmup;
+    for (const double* v : const_cast<Row*>(this)->Numbers())
+    {
+      s << ',';
+      if (!std::isnan(*v))
+      {
+        s << *v;
+      }
+    }
+    return s.str();
+  }
+  static Row Parse(const std::string& line)
+  {
+    std::vector<std::string> f;
+    std::stringstream in(line);
+    std::string item;
+    while (std::getline(in, item, ','))
+    {
+      f.push_back(item);
+    }
+    f.resize(27);
+    auto num = [&](int i) { return f[i].empty() ? NaN : std::stod(f[i]); };
+    Row r;
+    r.config = f[0];
+    r.grid = std::stoi(f[1]);
+    r.vertices = std::stoi(f[2]);
+    r.triangles = std::stoi(f[3]);
+    r.backend = f[4];
+    r.threads = std::stoi(f[5]);
+    r.method = f[6];
+    r.fairing = std::stoi(f[7]);
+    r.steps = std::stoi(f[8]);
+    r.warmup = std::stoi(f[9]);
+    const std::array<double*, 17> values = r.Numbers();
+    for (size_t i = 0; i < values.size(); ++i)
+    {
+      *values[i] = num(10 + static_cast<int>(i));
+    }
+    return r;
+  }
+};
+
+std::vector<std::string> SplitList(const std::string& s)
+{
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    if (!item.empty())
+    {
+      out.push_back(item);
+    }
+  }
+  return out;
+}
+
+VelocityMethod ParseMethod(const std::string& name)
+{
+  for (VelocityMethod m : { VelocityMethod::Normal, VelocityMethod::TotalVelocity,
+         VelocityMethod::CurvatureInvariance, VelocityMethod::RigidCompletion })
+  {
+    if (name == MethodName(m))
+    {
+      return m;
+    }
+  }
+  throw UsageError("unknown method '" + name + "' (normal, total, curvature, rigid)");
+}
+
+Backend ParseBackend(const std::string& name)
+{
+  if (name == "seq")
+  {
+    return { "Sequential", 1 };
+  }
+  if (name.size() > 3 && name.compare(0, 3, "std") == 0 &&
+    name.find_first_not_of("0123456789", 3) == std::string::npos)
+  {
+    return { "STDThread", std::max(1, std::stoi(name.substr(3))) };
+  }
+  throw UsageError("unknown backend '" + name + "' (seq, std1, std2, ...)");
+}
+
+int PositiveInt(const std::string& option, const char* value, int minimum)
+{
+  char* end = nullptr;
+  const long v = value ? std::strtol(value, &end, 10) : 0;
+  if (!value || *end != '\0' || v < minimum || v > 100000)
+  {
+    throw UsageError(option + " needs an integer >= " + std::to_string(minimum));
+  }
+  return static_cast<int>(v);
+}
+
+Settings ParseArguments(int argc, char* argv[])
+{
+  Settings s;
+  bool configsGiven = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc)
+      {
+        throw UsageError(a + " needs a value");
+      }
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h")
+    {
+      std::cout << Usage;
+      std::exit(0);
+    }
+    else if (a == "--quick")
+    {
+      s.quick = true;
+    }
+    else if (a == "--smoke")
+    {
+      s.smoke = true;
+    }
+    else if (a == "--full-matrix")
+    {
+      s.fullMatrix = true;
+    }
+    else if (a == "--fairing")
+    {
+      s.fairing = PositiveInt(a, value(), 0);
+    }
+    else if (a == "--no-filter")
+    {
+      s.filter = false;
+    }
+    else if (a == "--no-fork")
+    {
+      s.fork = false;
+    }
+    else if (a == "--configs")
+    {
+      s.configs = SplitList(value());
+      configsGiven = true;
+    }
+    else if (a == "--methods")
+    {
+      s.methods.clear();
+      for (const std::string& m : SplitList(value()))
+      {
+        s.methods.push_back(ParseMethod(m));
+      }
+    }
+    else if (a == "--backends")
+    {
+      s.backends.clear();
+      for (const std::string& b : SplitList(value()))
+      {
+        s.backends.push_back(ParseBackend(b));
+      }
+    }
+    else if (a == "--steps")
+    {
+      s.steps = PositiveInt(a, value(), 1);
+    }
+    else if (a == "--warmup")
+    {
+      s.warmup = PositiveInt(a, value(), 0);
+    }
+    else if (a == "--csv")
+    {
+      s.csv = value();
+    }
+    else
+    {
+      throw UsageError("unknown argument '" + a + "' (see --help)");
+    }
+  }
+  if (s.smoke)
+  {
+    if (!configsGiven)
+    {
+      s.configs = { "rotation-32" };
+    }
+    s.methods = { VelocityMethod::CurvatureInvariance, VelocityMethod::RigidCompletion };
+    s.steps = s.steps > 0 ? s.steps : 2;
+    s.fullMatrix = true;
+  }
+  else if (s.quick)
+  {
+    if (!configsGiven)
+    {
+      s.configs = { "rotation-32", "rotation-64", "balls-32" };
+    }
+    s.steps = s.steps > 0 ? s.steps : 2;
+  }
+  else if (!configsGiven)
+  {
+    s.configs = { "rotation-32", "rotation-64", "rotation-128", "rotation-256", "rotation-128-wide",
+      "rotation-256-wide", "balls-64", "balls-128", "balls-256", "rotation-512" };
+  }
+  if (s.methods.empty() || s.backends.empty() || s.configs.empty())
+  {
+    throw UsageError("empty --methods, --backends or --configs");
+  }
+  for (const std::string& c : s.configs)
+  {
+    SceneConfig parsed;
+    if (!ParseConfig(c, parsed))
+    {
+      throw UsageError("bad configuration '" + c +
+        "' (SCENE-N or SCENE-N-wide, SCENE rotation "
+        "or balls, 16 <= N)");
+    }
+  }
+  return s;
+}
+
+double PeakMegaBytes()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0; // Linux: kilobytes
+}
+
+struct Spec
+{
+  VelocityMethod method;
+  int fairing;
+  std::string Label() const
+  {
+    return std::string(MethodName(this->method)) + "+" + std::to_string(this->fairing);
+  }
+};
+
+// Runs one configuration (in the child process) and returns its rows.
+std::vector<Row> RunConfig(const Settings& settings, const std::string& name)
+{
+  SceneConfig config;
+  ParseConfig(name, config);
+  std::vector<Spec> specs;
+  for (VelocityMethod m : settings.methods)
+  {
+    specs.push_back({ m, settings.fairing >= 0 ? settings.fairing : 10 });
+    if (m == VelocityMethod::CurvatureInvariance && settings.fairing < 0)
+    {
+      specs.push_back({ m, 0 });
+    }
+  }
+
+  // Frames: sampled with the fastest backend (untimed).
+  UseBackend(settings.backends.back());
+  const int n = config.Dimension();
+  // Frame 0 and its contour (the initial mesh) decide the step count: large meshes and grids
+  // get fewer steps.
+  Frames frames;
+  AppendFrames(config, 0, 1, frames);
+  std::vector<surftrack::Vec3> points;
+  std::vector<std::array<int, 3>> triangles;
+  ContourMesh(frames.fields[0], points, triangles);
+  const bool large = points.size() > 150000 || n >= 512;
+  const int steps = settings.steps > 0 ? settings.steps : (large ? 3 : 5);
+  const int warmup = settings.warmup;
+  std::cout << "[" << name << "] " << n << "^3 grid, " << points.size() << " vertices, "
+            << triangles.size() << " triangles; sampling " << warmup + steps + 1 << " frames"
+            << std::endl;
+  AppendFrames(config, 1, warmup + steps, frames);
+  const bool everywhere = settings.fullMatrix || points.size() <= (settings.quick ? 2000u : 40000u);
+  const int phaseRepetitions = settings.quick || points.size() > 40000 ? 1 : 3;
+
+  std::map<std::string, surftrack::MeshTracker> starts;
+  std::map<std::string, std::vector<surftrack::Vec3>> reference; // first backend's meshes
+  std::vector<Row> rows;
+  for (size_t b = 0; b < settings.backends.size(); ++b)
+  {
+    const Backend& backend = settings.backends[b];
+    const bool last = b + 1 == settings.backends.size();
+    if (!UseBackend(backend))
+    {
+      std::cout << "[" << name << "] backend " << backend.Label() << " not available: skipped"
+                << std::endl;
+      continue;
+    }
+    const double fe = Median(TimeFlyingEdges(frames, warmup + 1, warmup + steps + 1));
+    std::cout << "[" << name << "] " << backend.Label() << ": Flying Edges " << std::fixed
+              << std::setprecision(2) << fe << " ms" << std::endl;
+    for (const Spec& spec : specs)
+    {
+      if (!last && !everywhere && spec.method != VelocityMethod::CurvatureInvariance)
+      {
+        continue;
+      }
+      const bool rigid = spec.method == VelocityMethod::RigidCompletion;
+      const std::string startKey = rigid ? "rigid" : "plain";
+      if (!starts.count(startKey))
+      {
+        starts[startKey] = StartTracker(frames.fields[0], points, triangles, rigid);
+      }
+      const surftrack::TrackerOptions options = DefaultOptions(spec.method, spec.fairing);
+      const TrackRun run = Track(starts[startKey], frames, options, warmup, steps, backend.threads);
+
+      Row r;
+      r.config = name;
+      r.grid = n;
+      r.vertices = static_cast<int>(points.size());
+      r.triangles = static_cast<int>(triangles.size());
+      r.backend = backend.Label();
+      r.threads = backend.threads;
+      r.method = MethodName(spec.method);
+      r.fairing = spec.fairing;
+      r.steps = steps;
+      r.warmup = warmup;
+      r.msMedian = Median(run.stepMs);
+      r.msMin = *std::min_element(run.stepMs.begin(), run.stepMs.end());
+      r.msMax = *std::max_element(run.stepMs.begin(), run.stepMs.end());
+      r.vertexStepsPerSecond = r.vertices / (r.msMedian * 1e-3);
+      r.feMs = fe;
+      r.trackerOverFe = r.msMedian / fe;
+      r.framesMB = frames.MegaBytes();
+      r.cpuShare = run.cpuShare;
+      const PhaseTimes p =
+        SplitPhases(run.beforeFirstTimed, frames, warmup, options, phaseRepetitions);
+      r.derivatives = p.derivatives;
+      r.solve = p.solve;
+      r.projection = p.projection;
+      r.fairingMs = p.fairing;
+      auto ref = reference.find(spec.Label());
+      if (ref == reference.end())
+      {
+        reference[spec.Label()] = run.points;
+      }
+      else
+      {
+        r.diffVsFirst = MaxDifference(ref->second, run.points);
+      }
+      if (last && settings.filter && spec.fairing == 10 &&
+        (spec.method == VelocityMethod::CurvatureInvariance || (rigid && everywhere)))
+      {
+        const FilterRun filter = TrackWithFilter(frames, spec.method, spec.fairing, warmup, steps);
+        r.filterMs = Median(filter.stepMs);
+        r.filterOverFe = r.filterMs / fe;
+        r.filterDiff = MaxDifference(filter.points, run.points);
+      }
+      std::cout << "[" << name << "] " << backend.Label() << " " << spec.Label() << ": "
+                << std::setprecision(2) << r.msMedian << " ms/step" << std::endl;
+      rows.push_back(r);
+    }
+  }
+  const double peak = PeakMegaBytes();
+  for (Row& r : rows)
+  {
+    r.peakMB = peak;
+  }
+  return rows;
+}
+
+// Runs the configuration in a child process (its own peak memory); the rows come back as CSV
+// lines through a pipe. Empty when the child fails.
+std::vector<Row> RunConfigInChild(const Settings& settings, const std::string& name)
+{
+  int fds[2];
+  if (pipe(fds) != 0)
+  {
+    throw std::runtime_error("pipe() failed");
+  }
+  std::cout.flush();
+  const pid_t pid = fork();
+  if (pid < 0)
+  {
+    throw std::runtime_error("fork() failed");
+  }
+  if (pid == 0)
+  {
+    close(fds[0]);
+    int status = 0;
+    try
+    {
+      std::string out;
+      for (const Row& r : RunConfig(settings, name))
+      {
+        out += r.Csv() + "\n";
+      }
+      for (size_t done = 0; done < out.size();)
+      {
+        const ssize_t w = write(fds[1], out.data() + done, out.size() - done);
+        if (w <= 0)
+        {
+          status = 1;
+          break;
+        }
+        done += static_cast<size_t>(w);
+      }
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << "surftrack_benchmark: " << name << ": " << e.what() << std::endl;
+      status = 1;
+    }
+    std::cout.flush();
+    close(fds[1]);
+    _exit(status);
+  }
+  close(fds[1]);
+  std::string text;
+  char buffer[4096];
+  ssize_t got;
+  while ((got = read(fds[0], buffer, sizeof(buffer))) > 0)
+  {
+    text.append(buffer, static_cast<size_t>(got));
+  }
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::vector<Row> rows;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  {
+    std::cerr << "surftrack_benchmark: configuration " << name << " failed" << std::endl;
+    return rows;
+  }
+  std::stringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (!line.empty())
+    {
+      rows.push_back(Row::Parse(line));
+    }
+  }
+  return rows;
+}
+
+std::string Fixed(double v, int digits)
+{
+  if (std::isnan(v))
+  {
+    return "-";
+  }
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string Identity(double diff)
+{
+  if (std::isnan(diff))
+  {
+    return "-"; // the reference run, or nothing to compare with
+  }
+  if (diff == 0.0)
+  {
+    return "bitwise";
+  }
+  std::ostringstream s;
+  s << (diff <= 1e-12 ? "<=1e-12 " : "DIFFERS ") << std::scientific << std::setprecision(1) << diff;
+  return s.str();
+}
+
+void PrintTable(const std::vector<Row>& rows)
+{
+  // One column each: width, heading.
+  const std::vector<std::pair<int, const char*>> columns = { { -18, "config" }, { 5, "grid" },
+    { 8, "verts" }, { -14, "  backend" }, { -13, "method" }, { 9, "ms/step" }, { 5, "cpu" },
+    { 7, "Mvs/s" }, { 8, "deriv" }, { 8, "solve" }, { 8, "project" }, { 8, "fairing" },
+    { 8, "FE ms" }, { 7, "trk/FE" }, { 8, "filt/FE" }, { -17, "  vs first" }, { 0, "filter" } };
+  auto cell = [](int width, const std::string& text) {
+    std::ostringstream s;
+    s << (width < 0 ? std::left : std::right) << std::setw(std::abs(width)) << text;
+    return s.str();
+  };
+  std::cout << "\n";
+  for (const auto& [width, heading] : columns)
+  {
+    std::cout << cell(width, heading);
+  }
+  std::cout << "\n";
+  for (const Row& r : rows)
+  {
+    const std::vector<std::string> values = { r.config, std::to_string(r.grid),
+      std::to_string(r.vertices), "  " + r.backend, r.method + "+" + std::to_string(r.fairing),
+      Fixed(r.msMedian, 1), Fixed(r.cpuShare, 2), Fixed(r.vertexStepsPerSecond * 1e-6, 3),
+      Fixed(r.derivatives, 1), Fixed(r.solve, 1), Fixed(r.projection, 1), Fixed(r.fairingMs, 1),
+      Fixed(r.feMs, 1), Fixed(r.trackerOverFe, 1), Fixed(r.filterOverFe, 1),
+      "  " + Identity(r.diffVsFirst), std::isnan(r.filterDiff) ? "-" : Identity(r.filterDiff) };
+    for (size_t c = 0; c < columns.size(); ++c)
+    {
+      std::cout << cell(columns[c].first, values[c]);
+    }
+    std::cout << "\n";
+  }
+}
+
+const Row* Find(const std::vector<Row>& rows, const std::string& config, const std::string& backend,
+  const std::string& method, int fairing)
+{
+  for (const Row& r : rows)
+  {
+    if (r.config == config && r.backend == backend && r.method == method && r.fairing == fairing)
+    {
+      return &r;
+    }
+  }
+  return nullptr;
+}
+
+// Per configuration: memory, the filter, the phase sum against the step, fairing by difference.
+void PrintSummaries(const std::vector<Row>& rows, const std::vector<std::string>& configs,
+  const std::string& lastBackend)
+{
+  std::cout << "\nPer configuration (" << lastBackend << ", curvature):\n";
+  for (const std::string& c : configs)
+  {
+    const Row* ci = Find(rows, c, lastBackend, "curvature", 10);
+    const Row* ci0 = Find(rows, c, lastBackend, "curvature", 0);
+    if (!ci)
+    {
+      continue;
+    }
+    std::cout << "  " << std::left << std::setw(18) << c << std::right << " frames "
+              << Fixed(ci->framesMB, 0) << " MB, peak RSS " << Fixed(ci->peakMB, 0)
+              << " MB; phases sum "
+              << Fixed(ci->derivatives + ci->solve + ci->projection + ci->fairingMs, 1) << " of "
+              << Fixed(ci->msMedian, 1) << " ms";
+    if (ci0)
+    {
+      std::cout << "; fairing by difference (10 - 0 iterations) "
+                << Fixed(ci->msMedian - ci0->msMedian, 1) << " ms";
+    }
+    if (!std::isnan(ci->filterMs))
+    {
+      std::cout << "; vtkSurfaceTracker " << Fixed(ci->filterMs, 1) << " ms/step ("
+                << Identity(ci->filterDiff) << " vs core)";
+    }
+    std::cout << "\n";
+  }
+}
+
+// The targets of the performance issue, measured (met / missed with the figures).
+void PrintTargets(const std::vector<Row>& rows, const Settings& s)
+{
+  std::cout << "\nTargets (curvature invariance + 10 fairing iterations unless stated):\n";
+  auto verdict = [](bool ok) { return ok ? "MET   " : "MISSED"; };
+
+  // 1. Tracker / Flying Edges on a 256^3 field.
+  for (const Row& r : rows)
+  {
+    if (r.method == "curvature" && r.fairing == 10 && r.grid == 256 &&
+      r.config.find("-wide") == std::string::npos)
+    {
+      std::cout << "  " << verdict(r.trackerOverFe <= 1.0)
+                << " step / Flying Edges <= 1.0 (aim 0.5) on " << r.config << ", " << r.backend
+                << ": " << Fixed(r.trackerOverFe, 2) << " (" << Fixed(r.msMedian, 1) << " / "
+                << Fixed(r.feMs, 1) << " ms)\n";
+    }
+  }
+  // 2. Throughput at 50k+ vertices, 2 threads.
+  for (const Row& r : rows)
+  {
+    if (r.method == "curvature" && r.fairing == 10 && r.vertices >= 50000 && r.threads == 2)
+    {
+      std::cout << "  " << verdict(r.vertexStepsPerSecond >= 2e6) << " >= 2 M vertex-steps/s at "
+                << r.vertices << " vertices (" << r.config << ", " << r.backend
+                << "): " << Fixed(r.vertexStepsPerSecond * 1e-6, 3) << " M\n";
+    }
+  }
+  // 3. Linear in vertices: time per vertex-step across grids of one scene (first backend).
+  const std::string firstB = s.backends.front().Label();
+  std::map<std::string, std::vector<const Row*>> byScene;
+  for (const Row& r : rows)
+  {
+    if (r.method == "curvature" && r.fairing == 10 && r.backend == firstB &&
+      r.config.find("-wide") == std::string::npos)
+    {
+      byScene[r.config.substr(0, r.config.find('-'))].push_back(&r);
+    }
+  }
+  for (const auto& [scene, list] : byScene)
+  {
+    if (list.size() < 2)
+    {
+      continue;
+    }
+    double lo = 1e300, hi = 0.0;
+    std::ostringstream detail;
+    for (const Row* r : list)
+    {
+      const double us = 1e3 * r->msMedian / r->vertices;
+      lo = std::min(lo, us);
+      hi = std::max(hi, us);
+      detail << " " << r->vertices << ":" << Fixed(us, 2);
+    }
+    std::cout << "  " << verdict(hi / lo <= 1.25) << " linear in vertices (" << scene << ", "
+              << firstB << "; us per vertex-step, spread <= 1.25x):" << detail.str() << "; spread "
+              << Fixed(hi / lo, 2) << "x\n";
+  }
+  // ... and nearly independent of the grid at a fixed mesh.
+  for (const Row& w : rows)
+  {
+    if (w.method != "curvature" || w.fairing != 10 || w.config.find("-wide") == std::string::npos)
+    {
+      continue;
+    }
+    const std::string base = w.config.substr(0, w.config.size() - 5);
+    const Row* b = Find(rows, base, w.backend, "curvature", 10);
+    if (!b)
+    {
+      continue;
+    }
+    const double ratio = w.msMedian / b->msMedian;
+    std::cout << "  " << verdict(std::abs(ratio - 1.0) <= 0.15 && w.vertices == b->vertices)
+              << " grid-independent at a fixed mesh (" << w.backend << "): " << base << " "
+              << b->grid << "^3 " << Fixed(b->msMedian, 1) << " ms vs " << w.config << " " << w.grid
+              << "^3 " << Fixed(w.msMedian, 1) << " ms (" << b->vertices << " / " << w.vertices
+              << " vertices): x" << Fixed(ratio, 2) << "; Flying Edges x"
+              << Fixed(w.feMs / b->feMs, 2) << "\n";
+  }
+  // 4. Two-thread speedup.
+  for (const Row& r : rows)
+  {
+    if (r.method != "curvature" || r.fairing != 10 || r.threads != 2)
+    {
+      continue;
+    }
+    const Row* one = Find(rows, r.config, "STDThread-1", "curvature", 10);
+    const Row* seq = Find(rows, r.config, "Sequential", "curvature", 10);
+    if (!one && !seq)
+    {
+      continue;
+    }
+    const double vsOne = one ? one->msMedian / r.msMedian : NaN;
+    const double vsSeq = seq ? seq->msMedian / r.msMedian : NaN;
+    std::cout << "  " << verdict((one ? vsOne : vsSeq) >= 1.7) << " 2-thread speedup >= 1.7 ("
+              << r.config << ", " << r.vertices << " vertices): x" << Fixed(vsOne, 2)
+              << " vs STDThread-1, x" << Fixed(vsSeq, 2) << " vs Sequential\n";
+  }
+  // 5. Identity between backends, every method.
+  int compared = 0, bitwise = 0, close = 0;
+  double worst = 0.0;
+  for (const Row& r : rows)
+  {
+    if (!std::isnan(r.diffVsFirst))
+    {
+      ++compared;
+      bitwise += r.diffVsFirst == 0.0;
+      close += r.diffVsFirst <= 1e-12;
+      worst = std::max(worst, r.diffVsFirst);
+    }
+  }
+  double lowest = 1e300;
+  int disturbed = 0;
+  for (const Row& r : rows)
+  {
+    lowest = std::min(lowest, r.cpuShare);
+    disturbed += r.cpuShare < 0.9;
+  }
+  std::cout << "  (CPU share of the timed steps: lowest " << Fixed(lowest, 2) << "; " << disturbed
+            << " of " << rows.size() << " runs below 0.9, i.e. sharing their cores)\n";
+  std::cout << "  " << verdict(compared > 0 && close == compared)
+            << " identical between backends and thread counts: " << bitwise << " of " << compared
+            << " runs bitwise, " << close << " within 1e-12 (largest difference " << worst << ")\n";
+}
+
+std::string CpuModel()
+{
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+  {
+    if (line.compare(0, 10, "model name") == 0)
+    {
+      return line.substr(line.find(':') + 2);
+    }
+  }
+  return "unknown";
+}
+
+std::string LoadAverage()
+{
+  double load[3] = { NaN, NaN, NaN };
+  getloadavg(load, 3);
+  return Fixed(load[0], 2) + " " + Fixed(load[1], 2) + " " + Fixed(load[2], 2);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  Settings settings;
+  try
+  {
+    settings = ParseArguments(argc, argv);
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << "surftrack_benchmark: " << e.what() << "\n";
+    return 2;
+  }
+  std::cout << "surftrack_benchmark: " << CpuModel() << ", " << sysconf(_SC_NPROCESSORS_ONLN)
+            << " CPUs online; VTK " << vtkVersion::GetVTKVersion() << "; load average "
+            << LoadAverage() << "\n";
+
+  std::vector<Row> rows;
+  try
+  {
+    for (const std::string& c : settings.configs)
+    {
+      const std::vector<Row> got =
+        settings.fork ? RunConfigInChild(settings, c) : RunConfig(settings, c);
+      rows.insert(rows.end(), got.begin(), got.end());
+      if (got.empty())
+      {
+        return 1;
+      }
+    }
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "surftrack_benchmark: " << e.what() << "\n";
+    return 1;
+  }
+
+  PrintTable(rows);
+  PrintSummaries(rows, settings.configs, settings.backends.back().Label());
+  PrintTargets(rows, settings);
+  std::cout << "load average at the end: " << LoadAverage() << "\n";
+
+  if (!settings.csv.empty())
+  {
+    std::ofstream out(settings.csv);
+    out << Row::Header() << "\n";
+    for (const Row& r : rows)
+    {
+      out << r.Csv() << "\n";
+    }
+    if (!out)
+    {
+      std::cerr << "surftrack_benchmark: cannot write " << settings.csv << "\n";
+      return 1;
+    }
+  }
+
+  if (settings.smoke)
+  {
+    for (const Row& r : rows)
+    {
+      const bool sameAcross = std::isnan(r.diffVsFirst) || r.diffVsFirst <= 1e-12;
+      const bool sameFilter = std::isnan(r.filterDiff) || r.filterDiff <= 1e-12;
+      if (!sameAcross || !sameFilter)
+      {
+        std::cout << "smoke: FAILED (" << r.config << " " << r.backend << " " << r.method
+                  << ": backends or filter differ)\n";
+        return 1;
+      }
+    }
+    std::cout << "smoke: passed (the same mesh on every backend, and through the filter)\n";
+  }
+  return 0;
+}
