@@ -291,6 +291,13 @@ GridField FrameField(vtkImageData* image, vtkDataArray* scalars, std::string& er
       return {};
     }
   }
+  if (scalars->GetNumberOfTuples() != image->GetNumberOfPoints())
+  {
+    error = std::string("the field array '") + (scalars->GetName() ? scalars->GetName() : "") +
+      "' has " + std::to_string(scalars->GetNumberOfTuples()) + " values for " +
+      std::to_string(image->GetNumberOfPoints()) + " grid points (point scalars are needed)";
+    return {};
+  }
   std::vector<double> values;
   CopyToDouble copy{ values };
   if (!vtkArrayDispatch::Dispatch::Execute(scalars, copy))
@@ -315,7 +322,7 @@ GridField FrameField(vtkImageData* image, vtkDataArray* scalars, std::string& er
 
 // Triangles of a polydata (after triangulation); false with a message if there are none.
 bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
-  std::vector<std::array<int, 3>>& triangles)
+  std::vector<std::array<int, 3>>& triangles, vtkIdType& dropped)
 {
   const vtkIdType np = mesh->GetNumberOfPoints();
   points.resize(np);
@@ -329,13 +336,20 @@ bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
   vtkCellArray* polys = mesh->GetPolys();
   vtkIdType npts;
   const vtkIdType* ids;
+  dropped = 0;
   for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
   {
-    if (npts == 3)
+    if (npts != 3)
     {
-      triangles.push_back({ static_cast<int>(ids[0]), static_cast<int>(ids[1]),
-        static_cast<int>(ids[2]) });
+      continue;
     }
+    if (std::any_of(ids, ids + 3, [&](vtkIdType id) { return id < 0 || id >= np; }))
+    {
+      ++dropped;
+      continue;
+    }
+    triangles.push_back(
+      { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
   }
   return !triangles.empty();
 }
@@ -485,6 +499,10 @@ int vtkSurfaceTracker::RequestData(
     return 0;
   };
 
+  if (!std::isfinite(this->IsoValue))
+  {
+    return fail("the iso value is not finite");
+  }
   vtkDataArray* scalars = image ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
   std::string error;
   vtkIdType nonFinite = 0;
@@ -571,7 +589,14 @@ int vtkSurfaceTracker::RequestData(
     }
     std::vector<Vec3> points;
     std::vector<std::array<int, 3>> triangles;
-    if (!TriangleMesh(mesh, points, triangles))
+    vtkIdType dropped = 0;
+    const bool hasTriangles = TriangleMesh(mesh, points, triangles, dropped);
+    if (dropped > 0)
+    {
+      vtkWarningMacro(<< dropped << " triangles of the surface input refer to points that do not "
+                                    "exist: they are ignored");
+    }
+    if (!hasTriangles)
     {
       vtkWarningMacro(<< (surface ? "the surface input has no triangles"
                                   : "the first frame has no surface at the iso value")

@@ -69,7 +69,8 @@ void SolveDamped(const Eigen::Matrix<double, 6, 3>& A, const Eigen::Matrix<doubl
   {
     return;
   }
-  Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, 3, 0, 6, 3>> svd(
+  // Thin U needs a dynamic column count in Eigen 3.4 (it asserts otherwise).
+  Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 3>> svd(
     Au, Eigen::ComputeThinU | Eigen::ComputeFullV);
   const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> sigmaThin = svd.singularValues();
   Vec3 sigma = Vec3::Zero();

@@ -21,9 +21,8 @@ target_include_directories(TestRobustnessCoreAssertions PRIVATE
 target_link_libraries(TestRobustnessCoreAssertions PRIVATE Eigen3::Eigen)
 target_compile_options(TestRobustnessCoreAssertions PRIVATE -UNDEBUG)
 add_test(NAME Core.TestRobustnessAssertions COMMAND TestRobustnessCoreAssertions)
-# WILL_FAIL while the bug is open: Velocity.cxx SolveDamped, JacobiSVD with ComputeThinU on
-# Matrix<double, Dynamic, 3, 0, 6, 3> (Eigen asserts: thin U needs a dynamic number of columns).
-set_tests_properties(Core.TestRobustnessAssertions PROPERTIES LABELS robustness WILL_FAIL TRUE)
+# Eigen's assertions on (no NDEBUG): e.g. JacobiSVD's thin U needs a dynamic column count.
+set_tests_properties(Core.TestRobustnessAssertions PROPERTIES LABELS robustness)
 # One revolution: the same checks as the long run, in about 20 s.
 add_test(NAME Robustness.LongRunShort
   COMMAND TestRobustnessLongRun --steps 120 --grid 32 --checkpoints 3)

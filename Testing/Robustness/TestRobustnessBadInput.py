@@ -225,7 +225,6 @@ class FieldInputTest(Case):
     # BUG (vtkSurfaceTracker.cxx, FrameField): the array's tuple count is never compared with
     # the grid's point count; GridField's constructor throws std::invalid_argument, which nothing
     # catches: std::terminate (SIGABRT). Same for any point array of the wrong length.
-    @unittest.expectedFailure
     def test_cell_scalars(self):
         def case():
             def edit(img, t):
@@ -788,7 +787,6 @@ class MeshTest(Case):
     # triangles are not checked; an id >= #points or < 0 reads points[] out of bounds and
     # writes rings.offsets[id + 1] out of bounds (heap corruption; no message). The C++
     # driver TestRobustnessBadInputCxx shows it under AddressSanitizer.
-    @unittest.expectedFailure
     def test_cell_ids_out_of_range(self):
         # An invalid polydata: a triangle refers to point ids that do not exist.
         def case():
@@ -799,7 +797,9 @@ class MeshTest(Case):
                 tracker, msg = new_tracker(ball_source(), mesh)
                 out = run(tracker)
                 s = summary(out, msg, mesh, empty_ok=True)
-                assert msg.errors, (bad, 'invalid point ids accepted silently')
+                # The triangle is dropped with a warning; the rest is tracked.
+                assert any('do not exist' in m for m in msg.warnings + msg.errors), \
+                    (bad, 'invalid point ids accepted silently')
                 results[str(bad)] = s['errors']
             return dict(s, by_ids=results)
         self.run_case(case)
@@ -883,7 +883,6 @@ class ParameterTest(Case):
     # BUG (vtkSurfaceTracker.cxx, RequestData): a non-finite IsoValue is accepted silently; with
     # a given mesh every vertex is DEGENERATE and SurfaceDistance = (f - iso)/|g| is NaN or
     # +-Inf in the output.
-    @unittest.expectedFailure
     def test_non_finite_iso_value(self):
         def case():
             mesh = sphere_mesh(resolution=10)
