@@ -458,6 +458,28 @@ FilterRun TrackWithFilter(const Frames& frames, VelocityMethod method, int fairi
   return run;
 }
 
+double TimeEvaluateLoop(const GridField& field, const std::vector<Vec3>& points, int repeat,
+  int repetitions)
+{
+  const size_t n = points.size() * repeat;
+  std::vector<double> out(n);
+  std::vector<double> ms;
+  for (int rep = 0; rep < repetitions; ++rep)
+  {
+    const Clock::time_point t0 = Clock::now();
+    SMPFor(n, [&](std::size_t begin, std::size_t end) {
+      surftrack::Jet jet;
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        field.Evaluate(points[i % points.size()], 1, jet);
+        out[i] = jet.g[0];
+      }
+    });
+    ms.push_back(Ms(t0, Clock::now()));
+  }
+  return Median(ms);
+}
+
 double Median(std::vector<double> values)
 {
   if (values.empty())

@@ -94,6 +94,12 @@ struct FilterRun
 FilterRun TrackWithFilter(const Frames& frames, surftrack::VelocityMethod method,
   int fairingIterations, int warmup, int steps);
 
+/// The machine's own 2-thread ceiling for this kind of work: GridField::Evaluate of order 1 at
+/// `points` (each `repeat` times) in one vtkSMPTools::For, nothing else (no allocation, no
+/// serial part); the median over `repetitions`, ms, with the current backend.
+double TimeEvaluateLoop(const surftrack::GridField& field,
+  const std::vector<surftrack::Vec3>& points, int repeat, int repetitions);
+
 double Median(std::vector<double> values);
 /// Largest coordinate difference, or +inf when the sizes differ.
 double MaxDifference(const std::vector<surftrack::Vec3>& a, const std::vector<surftrack::Vec3>& b);

@@ -67,11 +67,11 @@ Options:
                       without fairing)
   --backends LIST     of seq, std1, std2, stdN (default seq,std1,std2); the first is the
                       reference of the identity check, the last also runs the filter
-  --steps N           timed steps per run (default 5; 3 above 150k vertices or from 512^3;
+  --steps N           timed steps per run (default 5; 3 above 40000 vertices or from 512^3;
                       quick 2)
   --warmup N          untimed steps before them (default 1)
-  --full-matrix       every method on every backend (default: above 40000 vertices only
-                      curvature runs on backends other than the last)
+  --full-matrix       every method, and the phases, on every backend (default: above 10000
+                      vertices only curvature, without phases, on backends but the last)
   --fairing N         fairing iterations of every run, and no unfaired curvature run
                       (default 10, and curvature also with 0)
   --no-filter         skip the vtkSurfaceTracker runs (e.g. to profile MeshTracker::Step)
@@ -397,14 +397,14 @@ std::vector<Row> RunConfig(const Settings& settings, const std::string& name)
   std::vector<surftrack::Vec3> points;
   std::vector<std::array<int, 3>> triangles;
   ContourMesh(frames.fields[0], points, triangles);
-  const bool large = points.size() > 150000 || n >= 512;
+  const bool large = points.size() > 40000 || n >= 512;
   const int steps = settings.steps > 0 ? settings.steps : (large ? 3 : 5);
   const int warmup = settings.warmup;
   std::cout << "[" << name << "] " << n << "^3 grid, " << points.size() << " vertices, "
             << triangles.size() << " triangles; sampling " << warmup + steps + 1 << " frames"
             << std::endl;
   AppendFrames(config, 1, warmup + steps, frames);
-  const bool everywhere = settings.fullMatrix || points.size() <= (settings.quick ? 2000u : 40000u);
+  const bool everywhere = settings.fullMatrix || points.size() <= (settings.quick ? 2000u : 10000u);
   const int phaseRepetitions = settings.quick || points.size() > 40000 ? 1 : 3;
 
   std::map<std::string, surftrack::MeshTracker> starts;
@@ -457,12 +457,15 @@ std::vector<Row> RunConfig(const Settings& settings, const std::string& name)
       r.trackerOverFe = r.msMedian / fe;
       r.framesMB = frames.MegaBytes();
       r.cpuShare = run.cpuShare;
-      const PhaseTimes p =
-        SplitPhases(run.beforeFirstTimed, frames, warmup, options, phaseRepetitions);
-      r.derivatives = p.derivatives;
-      r.solve = p.solve;
-      r.projection = p.projection;
-      r.fairingMs = p.fairing;
+      if (last || everywhere)
+      {
+        const PhaseTimes p =
+          SplitPhases(run.beforeFirstTimed, frames, warmup, options, phaseRepetitions);
+        r.derivatives = p.derivatives;
+        r.solve = p.solve;
+        r.projection = p.projection;
+        r.fairingMs = p.fairing;
+      }
       auto ref = reference.find(spec.Label());
       if (ref == reference.end())
       {
@@ -798,6 +801,40 @@ void PrintTargets(const std::vector<Row>& rows, const Settings& s)
             << " runs bitwise, " << close << " within 1e-12 (largest difference " << worst << ")\n";
 }
 
+// The 2-thread speedup the machine gives a perfectly parallel loop of the step's main kernel
+// (GridField::Evaluate of order 1 at the rotation-64 mesh's vertices): the ceiling for the
+// tracker's own speedup, measured now (other work on the machine lowers it).
+void PrintParallelCeiling(const Settings& settings, const char* when)
+{
+  SceneConfig config;
+  ParseConfig("rotation-64", config);
+  Frames frames;
+  AppendFrames(config, 0, 1, frames);
+  std::vector<surftrack::Vec3> points;
+  std::vector<std::array<int, 3>> triangles;
+  ContourMesh(frames.fields[0], points, triangles);
+  std::map<int, double> byThreads; // STDThread only: the same pool mechanics as the tracker
+  std::cout << "parallel ceiling (" << when << "; " << 16 * points.size()
+            << " GridField::Evaluate of order 1 in one vtkSMPTools::For):";
+  for (const Backend& b : settings.backends)
+  {
+    if (UseBackend(b))
+    {
+      const double ms = TimeEvaluateLoop(frames.fields[0], points, 16, 5);
+      std::cout << " " << b.Label() << " " << Fixed(ms, 1) << " ms;";
+      if (b.name == "STDThread")
+      {
+        byThreads[b.threads] = ms;
+      }
+    }
+  }
+  if (byThreads.count(1) && byThreads.count(2))
+  {
+    std::cout << " 2-thread speedup x" << Fixed(byThreads[1] / byThreads[2], 2);
+  }
+  std::cout << std::endl;
+}
+
 std::string CpuModel()
 {
   std::ifstream in("/proc/cpuinfo");
@@ -839,6 +876,7 @@ int main(int argc, char* argv[])
   std::vector<Row> rows;
   try
   {
+    PrintParallelCeiling(settings, "start");
     for (const std::string& c : settings.configs)
     {
       const std::vector<Row> got =
@@ -856,6 +894,7 @@ int main(int argc, char* argv[])
     return 1;
   }
 
+  PrintParallelCeiling(settings, "end");
   PrintTable(rows);
   PrintSummaries(rows, settings.configs, settings.backends.back().Label());
   PrintTargets(rows, settings);
