@@ -1,0 +1,38 @@
+# Experiments (Examples/experiments/): image comparisons of small versions of the paper's Fig. 6
+# rotation and of the attribute-advection rendering (one test per method), numeric checks at
+# reduced size, and `run_all.py --quick` end to end. Label "experiments". Rendering needs an X
+# server: run ctest under xvfb-run (the scripts re-execute themselves under `xvfb-run -a` when
+# DISPLAY is unset).
+if (NOT SURFACETRACKING_WRAP_PYTHON)
+  return ()
+endif ()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+set(surfacetracking_experiments_dir "${CMAKE_SOURCE_DIR}/Examples/experiments")
+# PYTHONDONTWRITEBYTECODE: no __pycache__ in the source tree's Examples/experiments/.
+set(surfacetracking_experiments_env
+  "PYTHONPATH=${SURFACETRACKING_PYTHONPATH}:${surfacetracking_experiments_dir}"
+  "PYTHONDONTWRITEBYTECODE=1"
+  "SURFACETRACKING_BASELINE_DIR=${CMAKE_SOURCE_DIR}/Testing/Data/Baseline"
+  "SURFACETRACKING_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary/Experiments")
+
+set(surfacetracking_experiment_tests)
+foreach (kind IN ITEMS Rotation Attributes)
+  string(TOLOWER "${kind}" kind_arg)
+  foreach (method IN ITEMS normal total curvature rigid)
+    set(name "Experiments.TestExperiment${kind}.${method}")
+    add_test(NAME "${name}"
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExperimentImages.py"
+              "${kind_arg}" "${method}")
+    list(APPEND surfacetracking_experiment_tests "${name}")
+  endforeach ()
+endforeach ()
+foreach (name IN ITEMS TestExperimentNumbers TestExperimentRunAll)
+  add_test(NAME "Experiments.${name}"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${name}.py")
+  list(APPEND surfacetracking_experiment_tests "Experiments.${name}")
+endforeach ()
+set_tests_properties(${surfacetracking_experiment_tests} PROPERTIES
+  ENVIRONMENT "${surfacetracking_experiments_env}"
+  LABELS experiments
+  TIMEOUT 180)

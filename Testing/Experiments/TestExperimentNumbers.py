@@ -1,0 +1,74 @@
+"""Numeric checks of the experiments at reduced size (the claims RESULTS.md rests on):
+
+- rotation (experiment 2): rigid completion and curvature invariance beat total velocity;
+- translation (experiment 1): curvature invariance equals total velocity (both near exact) and
+  normal velocity is far off;
+- orbit (experiment 4, half a revolution, no fairing): total velocity, curvature invariance and rigid
+  completion keep the ball, normal velocity loses it;
+- convergence (experiment 7): halving the grid spacing and the frame step together cuts the
+  error of rigid completion by more than 2x (order > 1).
+"""
+import unittest
+
+import runner  # Examples/experiments (on PYTHONPATH)
+import scenes
+
+_cache = {}
+
+
+def error(scene, method, **kw):
+    """(mean over frames, at the end) of the mean vertex error, % sigma."""
+    run = runner.make_run(scene, method, **kw)
+    k = runner.key(run)
+    if k not in _cache:
+        r = runner.run_one(run)
+        s = runner.summary(r)
+        _cache[k] = (s['mean'], s['mean_rev'])
+        print('%-70s mean %.4f %%, end %.4f %%' % (r['label'], s['mean'], s['mean_rev']))
+    return _cache[k]
+
+
+class Rotation(unittest.TestCase):
+    SIZE = dict(grid=32, frames=48, revolutions=1.0 / 3.0)
+
+    def test_rigid_and_curvature_beat_total(self):
+        e = {m: error('rotation', m, **self.SIZE)[0] for m in scenes.METHOD_NAMES}
+        self.assertLess(e['rigid'], 0.25 * e['total'])
+        self.assertLess(e['rigid'], 3.0)
+        self.assertLess(e['curvature'], 0.75 * e['total'])
+        self.assertLess(e['total'], e['normal'])
+
+
+class Translation(unittest.TestCase):
+    SIZE = dict(grid=32, frames=48, revolutions=0.5)
+
+    def test_curvature_equals_total(self):
+        e = {m: error('translation', m, **self.SIZE)[0] for m in scenes.METHOD_NAMES}
+        # measured: total 0.0341, curvature 0.0340, rigid 0.0339 % sigma
+        self.assertLess(e['total'], 0.1)
+        self.assertLess(abs(e['curvature'] - e['total']), 0.1 * e['total'] + 0.002)
+        self.assertLess(abs(e['rigid'] - e['total']), 0.1 * e['total'] + 0.002)
+        self.assertGreater(e['normal'], 100.0 * e['total'])
+
+
+class Orbit(unittest.TestCase):
+    SIZE = dict(grid=32, frames=120, revolutions=0.5, params=dict(FairingIterations=0))
+
+    def test_ball_kept(self):
+        e = {m: error('orbit', m, **self.SIZE)[0] for m in scenes.METHOD_NAMES}
+        for m in ('total', 'curvature', 'rigid'):
+            self.assertLess(e[m], 1.5, m)
+        self.assertGreater(e['normal'], 20.0)
+
+
+class Convergence(unittest.TestCase):
+    def test_rigid_order(self):
+        # experiment 7's first joint step (grid 25 -> 49, 40 -> 80 frames/rev), an eighth of a
+        # revolution: measured 1.255 -> 0.392 % sigma, ratio 3.2 (order 1.7)
+        coarse = error('rotation', 'rigid', grid=25, frames=40, revolutions=0.125)[0]
+        fine = error('rotation', 'rigid', grid=49, frames=80, revolutions=0.125)[0]
+        self.assertGreater(coarse / fine, 2.0)
+
+
+if __name__ == '__main__':
+    unittest.main(verbosity=2)
