@@ -25,6 +25,65 @@ Eigen::Matrix<double, StencilSize, StencilSize> LagrangeCoefficients()
   return v.inverse();
 }
 
+// The derivative coefficients of the Lagrange basis: D[d][p][m] = C(p + d, m) (p + d)!/p!, so
+// that d^d/du^d L_m(u) = sum_p D[d][p][m] u^p (p < StencilSize - d). Computed once.
+using DerivativeTable = std::array<std::array<std::array<double, StencilSize>, StencilSize>, 4>;
+const DerivativeTable& DerivativeCoefficients()
+{
+  static const DerivativeTable table = []() {
+    const Eigen::Matrix<double, StencilSize, StencilSize> c = LagrangeCoefficients();
+    DerivativeTable t{};
+    for (int d = 0; d < 4; ++d)
+    {
+      for (int p = d; p < StencilSize; ++p)
+      {
+        double falling = 1.0;
+        for (int q = 0; q < d; ++q)
+        {
+          falling *= (p - q);
+        }
+        for (int m = 0; m < StencilSize; ++m)
+        {
+          t[d][p - d][m] = falling * c(p, m);
+        }
+      }
+    }
+    return t;
+  }();
+  return table;
+}
+
+// The 1-D weights of orders 0..MaxOrder at u (LagrangeWeights() with a compile-time order, so
+// that the loops unroll; the same operations in the same order).
+template <int MaxOrder>
+void WeightsUpTo(double u, std::array<std::array<double, StencilSize>, 4>& w)
+{
+  const DerivativeTable& dc = DerivativeCoefficients();
+  double up[StencilSize];
+  up[0] = 1.0;
+  for (int p = 1; p < StencilSize; ++p)
+  {
+    up[p] = up[p - 1] * u;
+  }
+  // Each w[d][m] is summed over p in increasing order from 0.0; m innermost, so that the six
+  // independent sums run side by side (vectorised) instead of one long dependency chain each.
+  for (int d = 0; d <= MaxOrder; ++d)
+  {
+    double sum[StencilSize] = {};
+    for (int p = 0; p < StencilSize - d; ++p)
+    {
+      for (int m = 0; m < StencilSize; ++m)
+      {
+        sum[m] += dc[d][p][m] * up[p];
+      }
+    }
+    for (int m = 0; m < StencilSize; ++m)
+    {
+      w[d][m] = sum[m];
+    }
+  }
+}
+
 // Local stencil for one axis: first node index and weights scaled to world units.
 struct AxisStencil
 {
@@ -32,7 +91,8 @@ struct AxisStencil
   std::array<std::array<double, StencilSize>, 4> w;
 };
 
-bool MakeAxisStencil(double x, double origin, double spacing, int n, int maxOrder, AxisStencil& s)
+template <int MaxOrder>
+bool MakeAxisStencil(double x, double origin, double spacing, int n, AxisStencil& s)
 {
   const double u = (x - origin) / spacing;
   const double slack = 1e-9 * n;
@@ -42,9 +102,9 @@ bool MakeAxisStencil(double x, double origin, double spacing, int n, int maxOrde
   }
   const int cell = std::clamp(static_cast<int>(std::floor(u)), 0, n - 2);
   s.base = std::clamp(cell - 2, 0, n - StencilSize);
-  LagrangeWeights(u - s.base, s.w, maxOrder);
+  WeightsUpTo<MaxOrder>(u - s.base, s.w);
   double scale = 1.0;
-  for (int d = 1; d <= maxOrder; ++d)
+  for (int d = 1; d <= MaxOrder; ++d)
   {
     scale /= spacing;
     for (double& w : s.w[d])
@@ -52,6 +112,114 @@ bool MakeAxisStencil(double x, double origin, double spacing, int n, int maxOrde
       w *= scale;
     }
   }
+  return true;
+}
+
+// The tensor-product stencil of one point: the three axes' weights.
+struct PointStencil
+{
+  AxisStencil x, y, z;
+};
+
+template <int MaxOrder>
+bool MakePointStencil(const Vec3& x, const std::array<int, 3>& dims, const Vec3& origin,
+  const Vec3& spacing, PointStencil& s)
+{
+  return MakeAxisStencil<MaxOrder>(x[0], origin[0], spacing[0], dims[0], s.x) &&
+    MakeAxisStencil<MaxOrder>(x[1], origin[1], spacing[1], dims[1], s.y) &&
+    MakeAxisStencil<MaxOrder>(x[2], origin[2], spacing[2], dims[2], s.z);
+}
+
+// Contract the 6^3 samples around the stencil axis by axis: a[dz][dy][dx] accumulates
+// d^(dx+dy+dz) f / dx^dx dy^dy dz^dz, only for dx + dy + dz <= MaxOrder. Then fill the jet.
+template <int MaxOrder>
+void Contract(const double* data, const std::array<int, 3>& dims, const PointStencil& s, Jet& jet)
+{
+  double a[MaxOrder + 1][MaxOrder + 1][MaxOrder + 1] = {};
+  const size_t nx = dims[0];
+  const size_t nxy = nx * dims[1];
+  const auto& sx = s.x;
+  const auto& sy = s.y;
+  const auto& sz = s.z;
+  for (int kk = 0; kk < StencilSize; ++kk)
+  {
+    double byY[MaxOrder + 1][MaxOrder + 1] = {}; // [dy][dx]
+    for (int jj = 0; jj < StencilSize; ++jj)
+    {
+      const double* row = data + (sz.base + kk) * nxy + (sy.base + jj) * nx + sx.base;
+      double byX[MaxOrder + 1];
+      for (int dx = 0; dx <= MaxOrder; ++dx)
+      {
+        double sum = 0.0;
+        for (int m = 0; m < StencilSize; ++m)
+        {
+          sum += sx.w[dx][m] * row[m];
+        }
+        byX[dx] = sum;
+      }
+      for (int dy = 0; dy <= MaxOrder; ++dy)
+      {
+        const double wy = sy.w[dy][jj];
+        for (int dx = 0; dx + dy <= MaxOrder; ++dx)
+        {
+          byY[dy][dx] += wy * byX[dx];
+        }
+      }
+    }
+    for (int dz = 0; dz <= MaxOrder; ++dz)
+    {
+      const double wz = sz.w[dz][kk];
+      for (int dy = 0; dy + dz <= MaxOrder; ++dy)
+      {
+        for (int dx = 0; dx + dy + dz <= MaxOrder; ++dx)
+        {
+          a[dz][dy][dx] += wz * byY[dy][dx];
+        }
+      }
+    }
+  }
+
+  jet.f = a[0][0][0];
+  if constexpr (MaxOrder >= 1)
+  {
+    jet.g = Vec3(a[0][0][1], a[0][1][0], a[1][0][0]);
+  }
+  if constexpr (MaxOrder >= 2)
+  {
+    jet.H << a[0][0][2], a[0][1][1], a[1][0][1], //
+      a[0][1][1], a[0][2][0], a[1][1][0],        //
+      a[1][0][1], a[1][1][0], a[2][0][0];
+  }
+  if constexpr (MaxOrder >= 3)
+  {
+    // Order: xxx xxy xxz xyy xyz xzz yyy yyz yzz zzz, with a[dz][dy][dx].
+    jet.third = { a[0][0][3], a[0][1][2], a[1][0][2], a[0][2][1], a[1][1][1], a[2][0][1],
+      a[0][3][0], a[1][2][0], a[2][1][0], a[3][0][0] };
+  }
+}
+
+template <int MaxOrder>
+bool EvaluateOrder(const GridField& field, const Vec3& x, Jet& jet)
+{
+  PointStencil s;
+  if (!MakePointStencil<MaxOrder>(x, field.Dimensions(), field.Origin(), field.Spacing(), s))
+  {
+    return false;
+  }
+  Contract<MaxOrder>(field.Values().data(), field.Dimensions(), s, jet);
+  return true;
+}
+
+template <int MaxOrder>
+bool EvaluatePairOrder(const GridField& f0, const GridField& f1, const Vec3& x, Jet& j0, Jet& j1)
+{
+  PointStencil s;
+  if (!MakePointStencil<MaxOrder>(x, f0.Dimensions(), f0.Origin(), f0.Spacing(), s))
+  {
+    return false;
+  }
+  Contract<MaxOrder>(f0.Values().data(), f0.Dimensions(), s, j0);
+  Contract<MaxOrder>(f1.Values().data(), f1.Dimensions(), s, j1);
   return true;
 }
 }
@@ -75,42 +243,20 @@ int ThirdIndex(int i, int j, int k)
 
 void LagrangeWeights(double u, std::array<std::array<double, StencilSize>, 4>& w, int maxOrder)
 {
-  // c(p, m) * p!/(p-d)!: the coefficients of the d-th derivative of each basis polynomial.
-  static const auto derivativeCoefficients = []() {
-    const Eigen::Matrix<double, StencilSize, StencilSize> c = LagrangeCoefficients();
-    std::array<Eigen::Matrix<double, StencilSize, StencilSize>, 4> dc;
-    for (int d = 0; d < 4; ++d)
-    {
-      dc[d].setZero();
-      for (int p = d; p < StencilSize; ++p)
-      {
-        double falling = 1.0;
-        for (int q = 0; q < d; ++q)
-        {
-          falling *= (p - q);
-        }
-        dc[d].row(p - d) = falling * c.row(p);
-      }
-    }
-    return dc;
-  }();
-  std::array<double, StencilSize> up;
-  up[0] = 1.0;
-  for (int p = 1; p < StencilSize; ++p)
+  switch (std::clamp(maxOrder, 0, 3))
   {
-    up[p] = up[p - 1] * u;
-  }
-  for (int d = 0; d <= maxOrder; ++d)
-  {
-    for (int m = 0; m < StencilSize; ++m)
-    {
-      double sum = 0.0;
-      for (int p = 0; p < StencilSize - d; ++p)
-      {
-        sum += derivativeCoefficients[d](p, m) * up[p];
-      }
-      w[d][m] = sum;
-    }
+    case 0:
+      WeightsUpTo<0>(u, w);
+      break;
+    case 1:
+      WeightsUpTo<1>(u, w);
+      break;
+    case 2:
+      WeightsUpTo<2>(u, w);
+      break;
+    default:
+      WeightsUpTo<3>(u, w);
+      break;
   }
 }
 
@@ -165,76 +311,42 @@ bool GridField::Evaluate(const Vec3& x, int maxOrder, Jet& jet) const
   {
     return false;
   }
-  maxOrder = std::clamp(maxOrder, 0, 3);
-  AxisStencil sx, sy, sz;
-  if (!MakeAxisStencil(x[0], this->Org[0], this->Spc[0], this->Dims[0], maxOrder, sx) ||
-    !MakeAxisStencil(x[1], this->Org[1], this->Spc[1], this->Dims[1], maxOrder, sy) ||
-    !MakeAxisStencil(x[2], this->Org[2], this->Spc[2], this->Dims[2], maxOrder, sz))
+  switch (std::clamp(maxOrder, 0, 3))
+  {
+    case 0:
+      return EvaluateOrder<0>(*this, x, jet);
+    case 1:
+      return EvaluateOrder<1>(*this, x, jet);
+    case 2:
+      return EvaluateOrder<2>(*this, x, jet);
+    default:
+      return EvaluateOrder<3>(*this, x, jet);
+  }
+}
+
+bool GridField::EvaluatePair(
+  const GridField& f0, const GridField& f1, const Vec3& x, int maxOrder, Jet& j0, Jet& j1)
+{
+  if (f0.Data.empty() || f1.Data.empty())
   {
     return false;
   }
-
-  // Contract axis by axis: a[dz][dy][dx] accumulates d^(dx+dy+dz) f / dx^dx dy^dy dz^dz,
-  // only for dx + dy + dz <= maxOrder.
-  double a[4][4][4] = {};
-  const size_t nx = this->Dims[0];
-  const size_t nxy = nx * this->Dims[1];
-  for (int kk = 0; kk < StencilSize; ++kk)
+  const bool sameStencils = f0.Dims == f1.Dims && f0.Org == f1.Org && f0.Spc == f1.Spc;
+  if (!sameStencils)
   {
-    double byY[4][4] = {}; // [dy][dx]
-    for (int jj = 0; jj < StencilSize; ++jj)
-    {
-      const double* row = this->Data.data() + (sz.base + kk) * nxy + (sy.base + jj) * nx + sx.base;
-      double byX[4] = {};
-      for (int dx = 0; dx <= maxOrder; ++dx)
-      {
-        double sum = 0.0;
-        for (int m = 0; m < StencilSize; ++m)
-        {
-          sum += sx.w[dx][m] * row[m];
-        }
-        byX[dx] = sum;
-      }
-      for (int dy = 0; dy <= maxOrder; ++dy)
-      {
-        const double wy = sy.w[dy][jj];
-        for (int dx = 0; dx + dy <= maxOrder; ++dx)
-        {
-          byY[dy][dx] += wy * byX[dx];
-        }
-      }
-    }
-    for (int dz = 0; dz <= maxOrder; ++dz)
-    {
-      const double wz = sz.w[dz][kk];
-      for (int dy = 0; dy + dz <= maxOrder; ++dy)
-      {
-        for (int dx = 0; dx + dy + dz <= maxOrder; ++dx)
-        {
-          a[dz][dy][dx] += wz * byY[dy][dx];
-        }
-      }
-    }
+    return f0.Evaluate(x, maxOrder, j0) && f1.Evaluate(x, maxOrder, j1);
   }
-
-  jet.f = a[0][0][0];
-  if (maxOrder >= 1)
+  switch (std::clamp(maxOrder, 0, 3))
   {
-    jet.g = Vec3(a[0][0][1], a[0][1][0], a[1][0][0]);
+    case 0:
+      return EvaluatePairOrder<0>(f0, f1, x, j0, j1);
+    case 1:
+      return EvaluatePairOrder<1>(f0, f1, x, j0, j1);
+    case 2:
+      return EvaluatePairOrder<2>(f0, f1, x, j0, j1);
+    default:
+      return EvaluatePairOrder<3>(f0, f1, x, j0, j1);
   }
-  if (maxOrder >= 2)
-  {
-    jet.H << a[0][0][2], a[0][1][1], a[1][0][1], //
-      a[0][1][1], a[0][2][0], a[1][1][0],        //
-      a[1][0][1], a[1][1][0], a[2][0][0];
-  }
-  if (maxOrder >= 3)
-  {
-    // Order: xxx xxy xxz xyy xyz xzz yyy yyz yzz zzz, with a[dz][dy][dx].
-    jet.third = { a[0][0][3], a[0][1][2], a[1][0][2], a[0][2][1], a[1][1][1], a[2][0][1],
-      a[0][3][0], a[1][2][0], a[2][1][0], a[3][0][0] };
-  }
-  return true;
 }
 }
 

@@ -102,7 +102,7 @@ bool MeshTracker::Sample(const GridField& f0, const GridField& f1, double dt, do
   const Vec3& x, FieldSample& s)
 {
   Jet j0, j1;
-  if (!f0.Evaluate(x, 3, j0) || !f1.Evaluate(x, 3, j1))
+  if (!GridField::EvaluatePair(f0, f1, x, 3, j0, j1))
   {
     return false;
   }
