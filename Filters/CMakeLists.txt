@@ -15,7 +15,11 @@ vtk_module_add_module(SurfaceTracking::Filters
   CLASSES
     vtkMetaballField
     vtkPaperSceneSource
-    vtkSurfaceTracker)
+    vtkSurfaceTracker
+  SOURCES
+    SurfaceTrackerNeighbourhoods.cxx
+  PRIVATE_HEADERS
+    SurfaceTrackerNeighbourhoods.h)
 vtk_module_sources(SurfaceTracking::Filters PRIVATE $<TARGET_OBJECTS:SurfaceTrackingCore>)
 vtk_module_include(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 vtk_module_link(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:Eigen3::Eigen>")

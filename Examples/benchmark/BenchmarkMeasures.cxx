@@ -1,19 +1,17 @@
 #include "BenchmarkMeasures.h"
 
+#include "SurfaceTrackerNeighbourhoods.h"
 #include "vtkSurfaceTracker.h"
 
 #include "vtkFlyingEdges3D.h"
-#include "vtkIdList.h"
 #include "vtkImageAlgorithm.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
-#include "vtkStaticPointLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <sys/resource.h>
@@ -47,63 +45,6 @@ double ProcessCpuMs()
   getrusage(RUSAGE_SELF, &usage);
   return 1e3 * (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
     1e-3 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
-// Fit samples spread at radius/4, and for every vertex the samples within radius: the same
-// construction as vtkSurfaceTracker's (MaterialNeighbourhoods in vtkSurfaceTracker.cxx, which
-// is not public), so that the rigid runs here are the filter's.
-surftrack::Neighbourhoods MaterialNeighbourhoods(const std::vector<Vec3>& X, double radius)
-{
-  vtkNew<vtkPoints> all;
-  all->SetDataTypeToDouble();
-  all->SetNumberOfPoints(static_cast<vtkIdType>(X.size()));
-  for (size_t i = 0; i < X.size(); ++i)
-  {
-    all->SetPoint(static_cast<vtkIdType>(i), X[i].data());
-  }
-  vtkNew<vtkPolyData> cloud;
-  cloud->SetPoints(all);
-  vtkNew<vtkStaticPointLocator> locator;
-  locator->SetDataSet(cloud);
-  locator->BuildLocator();
-  std::vector<char> covered(X.size(), 0);
-  std::vector<int> sampleIds;
-  vtkNew<vtkIdList> ids;
-  for (size_t i = 0; i < X.size(); ++i)
-  {
-    if (covered[i])
-    {
-      continue;
-    }
-    sampleIds.push_back(static_cast<int>(i));
-    locator->FindPointsWithinRadius(0.25 * radius, X[i].data(), ids);
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      covered[ids->GetId(k)] = 1;
-    }
-  }
-  vtkNew<vtkPoints> samplePoints;
-  samplePoints->SetDataTypeToDouble();
-  for (int j : sampleIds)
-  {
-    samplePoints->InsertNextPoint(X[j].data());
-  }
-  vtkNew<vtkPolyData> sampleCloud;
-  sampleCloud->SetPoints(samplePoints);
-  vtkNew<vtkStaticPointLocator> sampleLocator;
-  sampleLocator->SetDataSet(sampleCloud);
-  sampleLocator->BuildLocator();
-  std::vector<std::vector<int>> candidates(X.size());
-  for (size_t i = 0; i < X.size(); ++i)
-  {
-    sampleLocator->FindPointsWithinRadius(radius, X[i].data(), ids);
-    candidates[i].reserve(ids->GetNumberOfIds());
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    {
-      candidates[i].push_back(sampleIds[ids->GetId(k)]);
-    }
-  }
-  return surftrack::MakeNeighbourhoods(X, candidates, radius);
 }
 
 // Serves already sampled frames as a temporal vtkImageData source (no work per request but a
@@ -238,7 +179,7 @@ MeshTracker StartTracker(const GridField& frame0, const std::vector<Vec3>& point
   if (rigid)
   {
     vtkNew<vtkSurfaceTracker> filter;
-    tracker.SetNeighbourhoods(MaterialNeighbourhoods(tracker.Points(),
+    tracker.SetNeighbourhoods(surftrack::MaterialNeighbourhoods(tracker.Points(),
       filter->GetNeighbourhoodRadius() * tracker.LengthScale()));
   }
   return tracker;
