@@ -210,16 +210,39 @@ bool EvaluateOrder(const GridField& field, const Vec3& x, Jet& jet)
   return true;
 }
 
+void ContractUpTo(
+  int order, const double* data, const std::array<int, 3>& dims, const PointStencil& s, Jet& jet)
+{
+  switch (order)
+  {
+    case 0:
+      Contract<0>(data, dims, s, jet);
+      break;
+    case 1:
+      Contract<1>(data, dims, s, jet);
+      break;
+    case 2:
+      Contract<2>(data, dims, s, jet);
+      break;
+    default:
+      Contract<3>(data, dims, s, jet);
+      break;
+  }
+}
+
+// Weights up to MaxOrder (the larger of the two orders: the weights of each lower order are the
+// same as if computed alone), each field contracted to its own order.
 template <int MaxOrder>
-bool EvaluatePairOrder(const GridField& f0, const GridField& f1, const Vec3& x, Jet& j0, Jet& j1)
+bool EvaluatePairOrder(const GridField& f0, const GridField& f1, const Vec3& x, int order0,
+  int order1, Jet& j0, Jet& j1)
 {
   PointStencil s;
   if (!MakePointStencil<MaxOrder>(x, f0.Dimensions(), f0.Origin(), f0.Spacing(), s))
   {
     return false;
   }
-  Contract<MaxOrder>(f0.Values().data(), f0.Dimensions(), s, j0);
-  Contract<MaxOrder>(f1.Values().data(), f1.Dimensions(), s, j1);
+  ContractUpTo(order0, f0.Values().data(), f0.Dimensions(), s, j0);
+  ContractUpTo(order1, f1.Values().data(), f1.Dimensions(), s, j1);
   return true;
 }
 }
@@ -324,28 +347,30 @@ bool GridField::Evaluate(const Vec3& x, int maxOrder, Jet& jet) const
   }
 }
 
-bool GridField::EvaluatePair(
-  const GridField& f0, const GridField& f1, const Vec3& x, int maxOrder, Jet& j0, Jet& j1)
+bool GridField::EvaluatePair(const GridField& f0, const GridField& f1, const Vec3& x,
+  int maxOrder0, int maxOrder1, Jet& j0, Jet& j1)
 {
   if (f0.Data.empty() || f1.Data.empty())
   {
     return false;
   }
+  maxOrder0 = std::clamp(maxOrder0, 0, 3);
+  maxOrder1 = std::clamp(maxOrder1, 0, 3);
   const bool sameStencils = f0.Dims == f1.Dims && f0.Org == f1.Org && f0.Spc == f1.Spc;
   if (!sameStencils)
   {
-    return f0.Evaluate(x, maxOrder, j0) && f1.Evaluate(x, maxOrder, j1);
+    return f0.Evaluate(x, maxOrder0, j0) && f1.Evaluate(x, maxOrder1, j1);
   }
-  switch (std::clamp(maxOrder, 0, 3))
+  switch (std::max(maxOrder0, maxOrder1))
   {
     case 0:
-      return EvaluatePairOrder<0>(f0, f1, x, j0, j1);
+      return EvaluatePairOrder<0>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
     case 1:
-      return EvaluatePairOrder<1>(f0, f1, x, j0, j1);
+      return EvaluatePairOrder<1>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
     case 2:
-      return EvaluatePairOrder<2>(f0, f1, x, j0, j1);
+      return EvaluatePairOrder<2>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
     default:
-      return EvaluatePairOrder<3>(f0, f1, x, j0, j1);
+      return EvaluatePairOrder<3>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
   }
 }
 }

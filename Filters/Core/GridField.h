@@ -67,11 +67,11 @@ public:
   /// outside the grid. A non-finite sample in the stencil gives non-finite results: check them.
   bool Evaluate(const Vec3& x, int maxOrder, Jet& jet) const;
 
-  /// f0.Evaluate(x, maxOrder, j0) and f1.Evaluate(x, maxOrder, j1) with bitwise the same results,
-  /// but when the two grids have exactly the same geometry the stencil weights are computed once
-  /// for both. False (jets undefined) when x is outside either grid.
-  static bool EvaluatePair(const GridField& f0, const GridField& f1, const Vec3& x, int maxOrder,
-    Jet& j0, Jet& j1);
+  /// f0.Evaluate(x, maxOrder0, j0) and f1.Evaluate(x, maxOrder1, j1), with bitwise the same
+  /// results, but when the two grids have exactly the same geometry the stencil weights are
+  /// computed once for both. False (jets undefined) when x is outside either grid.
+  static bool EvaluatePair(const GridField& f0, const GridField& f1, const Vec3& x,
+    int maxOrder0, int maxOrder1, Jet& j0, Jet& j1);
 
 private:
   std::array<int, 3> Dims{ { 0, 0, 0 } };

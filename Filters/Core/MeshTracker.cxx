@@ -101,8 +101,10 @@ void MeshTracker::ProjectOntoSurface(const GridField& field, double iso,
 bool MeshTracker::Sample(const GridField& f0, const GridField& f1, double dt, double a,
   const Vec3& x, FieldSample& s)
 {
+  // The third derivatives are interpolated, the lower ones also differenced: a frame whose
+  // weight is zero needs no third derivatives (they would enter only multiplied by 0).
   Jet j0, j1;
-  if (!GridField::EvaluatePair(f0, f1, x, 3, j0, j1))
+  if (!GridField::EvaluatePair(f0, f1, x, a == 1.0 ? 2 : 3, a == 0.0 ? 2 : 3, j0, j1))
   {
     return false;
   }
