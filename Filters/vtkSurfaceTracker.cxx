@@ -475,6 +475,50 @@ vtkDoubleArray* AddArray(vtkPointData* pd, const char* name, int components, vtk
   pd->AddArray(a);
   return a;
 }
+
+// The tracker's point arrays, n tuples each.
+struct TrackerArrays
+{
+  vtkDoubleArray* Velocity;
+  vtkDoubleArray* NormalSpeed;
+  vtkDoubleArray* Residual;
+  vtkDoubleArray* Determinacy;
+  vtkDoubleArray* SurfaceDistance;
+  vtkDoubleArray* FairingDisplacement;
+  vtkDoubleArray* Displacement;
+  vtkUnsignedCharArray* Status;
+};
+
+TrackerArrays AddTrackerArrays(vtkPointData* pd, vtkIdType n)
+{
+  TrackerArrays a;
+  a.Velocity = AddArray(pd, "Velocity", 3, n);
+  a.NormalSpeed = AddArray(pd, "NormalSpeed", 1, n);
+  a.Residual = AddArray(pd, "Residual", 1, n);
+  a.Determinacy = AddArray(pd, "Determinacy", 1, n);
+  a.SurfaceDistance = AddArray(pd, "SurfaceDistance", 1, n);
+  a.FairingDisplacement = AddArray(pd, "FairingDisplacement", 1, n);
+  a.Displacement = AddArray(pd, "Displacement", 3, n);
+  vtkNew<vtkUnsignedCharArray> status;
+  status->SetName("Status");
+  status->SetNumberOfTuples(n);
+  pd->AddArray(status);
+  a.Status = status;
+  return a;
+}
+
+// An empty output that still has every array a user filters on: the surface input's point and
+// cell arrays and the tracker's own, with no tuples.
+void EmptyOutput(vtkPolyData* output, vtkPolyData* surface)
+{
+  output->Initialize();
+  if (surface)
+  {
+    output->GetPointData()->CopyAllocate(surface->GetPointData(), 0);
+    output->GetCellData()->CopyAllocate(surface->GetCellData(), 0);
+  }
+  AddTrackerArrays(output->GetPointData(), 0);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -541,11 +585,12 @@ int vtkSurfaceTracker::RequestData(
       {
         vtkWarningMacro("the surface input is empty: the output is empty");
         finish();
-        output->Initialize();
+        EmptyOutput(output, surface);
         return 1;
       }
+      const bool polygons = surface->GetNumberOfPolys() > 0 && surface->GetPolys()->IsHomogeneous() != 3;
       const bool onlyTriangles = surface->GetNumberOfVerts() == 0 && surface->GetNumberOfLines() == 0 &&
-        surface->GetNumberOfStrips() == 0 && surface->GetPolys()->IsHomogeneous() == 3;
+        surface->GetNumberOfStrips() == 0 && !polygons;
       if (onlyTriangles)
       {
         mesh = surface;
@@ -556,7 +601,7 @@ int vtkSurfaceTracker::RequestData(
         {
           vtkWarningMacro("the surface input has vertex or line cells: they are dropped");
         }
-        if (surface->GetNumberOfStrips() || surface->GetPolys()->IsHomogeneous() != 3)
+        if (surface->GetNumberOfStrips() || polygons)
         {
           vtkWarningMacro("the surface input has polygons or strips: they are triangulated");
         }
@@ -602,7 +647,7 @@ int vtkSurfaceTracker::RequestData(
                                   : "the first frame has no surface at the iso value")
                       << ": the output is empty");
       finish();
-      output->Initialize();
+      EmptyOutput(output, surface);
       return 1;
     }
     in.Structure = vtkSmartPointer<vtkPolyData>::New();
@@ -616,6 +661,19 @@ int vtkSurfaceTracker::RequestData(
     {
       vtkWarningMacro(<< nonFinitePoints << " points of the surface input have non-finite "
                                            "coordinates: they stay as given (Status DEGENERATE)");
+    }
+    if (surface)
+    {
+      double range[2];
+      scalars->GetFiniteRange(range, 0);
+      if (!(this->IsoValue >= range[0] && this->IsoValue <= range[1]))
+      {
+        vtkWarningMacro(<< "the iso value " << this->IsoValue << " is outside the range [" << range[0]
+                        << ", " << range[1] << "] of the field at time "
+                        << in.TimeOf(in.RequestedIndex)
+                        << ": there is no surface to track; vertices that cannot reach one stay "
+                           "as given (Status DEGENERATE)");
+      }
     }
     in.Tracker.SetMesh(std::move(points), std::move(triangles));
     in.Tracker.ProjectOntoSurface(frame, this->IsoValue, options, SMPFor);
@@ -684,18 +742,15 @@ int vtkSurfaceTracker::RequestData(
   }
   output->SetPoints(points);
 
-  vtkPointData* pd = output->GetPointData();
-  vtkDoubleArray* velocity = AddArray(pd, "Velocity", 3, n);
-  vtkDoubleArray* normalSpeed = AddArray(pd, "NormalSpeed", 1, n);
-  vtkDoubleArray* residual = AddArray(pd, "Residual", 1, n);
-  vtkDoubleArray* determinacy = AddArray(pd, "Determinacy", 1, n);
-  vtkDoubleArray* distance = AddArray(pd, "SurfaceDistance", 1, n);
-  vtkDoubleArray* fairing = AddArray(pd, "FairingDisplacement", 1, n);
-  vtkDoubleArray* displacement = AddArray(pd, "Displacement", 3, n);
-  vtkNew<vtkUnsignedCharArray> status;
-  status->SetName("Status");
-  status->SetNumberOfTuples(n);
-  pd->AddArray(status);
+  const TrackerArrays arrays = AddTrackerArrays(output->GetPointData(), n);
+  vtkDoubleArray* velocity = arrays.Velocity;
+  vtkDoubleArray* normalSpeed = arrays.NormalSpeed;
+  vtkDoubleArray* residual = arrays.Residual;
+  vtkDoubleArray* determinacy = arrays.Determinacy;
+  vtkDoubleArray* distance = arrays.SurfaceDistance;
+  vtkDoubleArray* fairing = arrays.FairingDisplacement;
+  vtkDoubleArray* displacement = arrays.Displacement;
+  vtkUnsignedCharArray* status = arrays.Status;
 
   const auto& V = in.Tracker.Velocity();
   const auto& S = in.Tracker.Status();

@@ -40,7 +40,8 @@
  * extending J. Stam and R. Schmidt, "On the velocity of an implicit surface", ACM TOG 30(3), 2011.
  *
  * @warning Vertices whose derivative stencil leaves the grid stop where they are (Status
- * OUTSIDE_GRID); vertices with a zero or non-finite gradient stop for the step (DEGENERATE). The
+ * OUTSIDE_GRID); vertices with a zero, round-off or non-finite gradient, a step longer than 4 grid
+ * cells, or no surface within reach of their projection stop for the step (DEGENERATE). The
  * tangential motion of a sphere turning about its centre, or of a plane sliding in itself, is
  * invisible in f: there only fairing moves the vertices (Determinacy shows where). Topology
  * changes are not handled. Oriented images (non-identity direction matrix) are rejected.
@@ -80,7 +81,7 @@ public:
   {
     TRACKED = 0,      ///< moved with a fully determined velocity
     OUTSIDE_GRID = 1, ///< left the grid: stopped for good
-    DEGENERATE = 2,   ///< zero or non-finite gradient or field value: stopped for the step
+    DEGENERATE = 2,   ///< zero/non-finite gradient or value, step > 4 cells, no surface: stopped
     UNDETERMINED = 3  ///< moved, but part of the tangential velocity was not determined
   };
 

@@ -253,9 +253,12 @@ ProjectionResult ProjectOntoLevelSet(const GridField& field, double iso, Vec3& x
     }
     const double gg = jet.g.squaredNorm();
     const double r = jet.f - iso;
-    // A gradient that would send the point more than a million capped steps away is round-off
-    // of a constant field, not a direction.
+    // Round-off of a constant field is not a direction: a gradient whose change over a grid
+    // cell is below 1e-9 of the values involved, or one that would send the point more than a
+    // million capped steps away.
+    const double scale = std::max(std::abs(jet.f), std::abs(iso));
     if (!(gg > 0.0) || !std::isfinite(gg) || !std::isfinite(r) ||
+      std::sqrt(gg) * field.MeanSpacing() < 1e-9 * scale ||
       std::abs(r) > 1e6 * maxStep * std::sqrt(gg))
     {
       return ProjectionResult::Degenerate;

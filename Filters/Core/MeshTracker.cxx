@@ -13,6 +13,20 @@ double MaxProjectionStep(const GridField& f)
   return 4.0 * f.MeanSpacing();
 }
 
+// A projection that ran out of iterations counts as on the surface only within a tenth of a cell
+// (first-order distance |f - iso| / |grad f|); otherwise there is no surface within reach, as
+// when the iso value is outside the field's range and Newton climbs to an extremum.
+bool NearLevelSet(const GridField& field, double iso, const Vec3& x)
+{
+  Jet jet;
+  if (!field.Evaluate(x, 1, jet))
+  {
+    return false;
+  }
+  const double g = jet.g.norm();
+  return g > 0.0 && std::isfinite(g) && std::abs(jet.f - iso) < 0.1 * field.MeanSpacing() * g;
+}
+
 FairingOptions ResolvedFairing(const TrackerOptions& options, const GridField& f)
 {
   FairingOptions fo = options.fairing;
@@ -52,11 +66,12 @@ void MeshTracker::ProjectOntoSurface(const GridField& field, double iso,
       {
         this->Stat[i] = VertexStatus::Degenerate; // a non-finite input point stays as given
       }
-      else if (r == ProjectionResult::OutsideGrid)
+      else if (r == ProjectionResult::OutsideGrid && !field.Contains(this->X[i]))
       {
         this->Stat[i] = VertexStatus::OutsideGrid;
       }
-      else if (r == ProjectionResult::Degenerate)
+      else if (r == ProjectionResult::OutsideGrid || r == ProjectionResult::Degenerate ||
+        (r == ProjectionResult::NotConverged && !NearLevelSet(field, iso, x)))
       {
         this->Stat[i] = VertexStatus::Degenerate;
       }
@@ -195,11 +210,49 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
   std::fill(this->FairDisp.begin(), this->FairDisp.end(), 0.0);
 
   // Explicit midpoint rule: v0 at the start, vh at the half step from xh = x0 + dt/2 v0.
+  // A vertex inside the grid whose step (to xh or x1) leaves it is OUTSIDE_GRID only when the
+  // step is short (at most the projection's cap, 4 cells): the surface is leaving the grid. A
+  // longer step out of the grid is a wild velocity (a gradient that is tiny but not round-off,
+  // at the edge of a metaball's support, or undamped noise directions of the rows): the vertex
+  // stays put for the step, DEGENERATE. Inside the grid, the projection judges the step.
+  const auto wild = [&](const Vec3& x, const Vec3& step) {
+    return !f1.Contains(x + step) && !(step.norm() <= maxStep);
+  };
+  // A vertex stopped earlier (DEGENERATE) may lie off the current surface: it is projected onto
+  // f0 first. One with no surface within reach (the walk fails or leaves the grid from inside)
+  // has no surface velocity: it stays as given for this step, rather than jump onto the surface
+  // somewhere else.
+  std::vector<char> offSurface(n, 0);
+  parallelFor(n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      if (this->Stat[i] != VertexStatus::Degenerate || !this->X[i].allFinite())
+      {
+        continue;
+      }
+      Vec3 x = this->X[i];
+      const ProjectionResult pr = ProjectOntoLevelSet(f0, iso, x,
+        options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
+      if (pr == ProjectionResult::Converged ||
+        (pr == ProjectionResult::NotConverged && NearLevelSet(f0, iso, x)))
+      {
+        this->X[i] = x;
+      }
+      else
+      {
+        offSurface[i] = 1;
+      }
+    }
+  });
   std::vector<VelocityResult> r0, rh;
   this->Velocities(f0, f1, dt, 0.0, this->X, options, parallelFor, r0);
   std::vector<Vec3> xh(this->X);
   for (size_t i = 0; i < n; ++i)
   {
+    if (r0[i].valid && (offSurface[i] || wild(this->X[i], 0.5 * dt * r0[i].v)))
+    {
+      r0[i].valid = false;
+    }
     if (r0[i].valid)
     {
       xh[i] += 0.5 * dt * r0[i].v;
@@ -218,7 +271,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
       {
         continue;
       }
-      if (!r0[i].valid || !rh[i].valid)
+      if (!r0[i].valid || !rh[i].valid || wild(this->X[i], dt * rh[i].v))
       {
         this->Stat[i] = VertexStatus::Degenerate;
         continue;
@@ -231,7 +284,8 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
         this->Stat[i] = VertexStatus::OutsideGrid;
         continue;
       }
-      if (pr == ProjectionResult::Degenerate)
+      if (pr == ProjectionResult::Degenerate ||
+        (pr == ProjectionResult::NotConverged && !NearLevelSet(f1, iso, x1)))
       {
         this->Stat[i] = VertexStatus::Degenerate;
         continue;

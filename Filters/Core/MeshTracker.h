@@ -9,7 +9,8 @@
 //  - Newton projection of x1 onto f1 = iso (paper Eq. 12);
 // then fairing of the whole mesh on f1 (paper Sec. 3.4, Fairing.h).
 // A vertex whose stencil leaves the grid stops where it was (status OutsideGrid, for good); one
-// with a zero or non-finite gradient stops for the step (status Degenerate).
+// with a zero or non-finite gradient, a step longer than 4 grid cells, or no surface within reach
+// of its projection stops for the step (status Degenerate).
 #ifndef SurfaceTracking_MeshTracker_h
 #define SurfaceTracking_MeshTracker_h
 
@@ -27,7 +28,8 @@ enum class VertexStatus : std::uint8_t
 {
   Tracked = 0,     ///< moved with a velocity of full rank
   OutsideGrid = 1, ///< left the grid (stopped for good)
-  Degenerate = 2,  ///< zero or non-finite gradient or field value (stopped for this step)
+  Degenerate = 2,  ///< zero, round-off or non-finite gradient or value, a step over 4 cells, or
+                   ///< no surface within reach (stopped for this step)
   Undetermined = 3 ///< moved, but part of the tangential velocity was not determined
 };
 

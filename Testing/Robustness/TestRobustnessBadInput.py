@@ -20,7 +20,8 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from robustness_utils import (  # noqa: E402
-    CHECKED, FunctionImageSource, ImageEditSource, Messages, check_output,
+    CHECKED, FunctionImageSource, ImageEditSource, Messages, check_empty_output_arrays,
+    check_output,
     labelled, metaball, new_tracker, points_of, run_isolated, tracked_time)
 
 from vtkmodules.vtkCommonCore import (  # noqa: E402
@@ -482,9 +483,11 @@ class TimeTest(Case):
 class MeshTest(Case):
     def test_empty_mesh(self):
         def case():
-            tracker, msg = new_tracker(ball_source(), labelled(vtkPolyData()))
+            mesh = labelled(vtkPolyData())
+            tracker, msg = new_tracker(ball_source(), mesh)
             out = run(tracker)
             assert has(msg.warnings, 'surface input is empty'), msg.warnings
+            check_empty_output_arrays(out, mesh)
             return summary(out, msg, empty_ok=True)
         self.run_case(case)
 
@@ -496,6 +499,7 @@ class MeshTest(Case):
             tracker, msg = new_tracker(ball_source(), mesh)
             out = run(tracker)
             assert has(msg.warnings, 'surface input is empty'), msg.warnings
+            check_empty_output_arrays(out, mesh)
             return summary(out, msg, empty_ok=True)
         self.run_case(case)
 
@@ -516,6 +520,8 @@ class MeshTest(Case):
             out = run(tracker)
             assert has(msg.warnings, 'vertex or line cells'), msg.warnings
             assert has(msg.warnings, 'no triangles'), msg.warnings
+            assert not has(msg.warnings, 'triangulated'), msg.warnings  # no polygons given
+            check_empty_output_arrays(out, poly)
             return summary(out, msg, empty_ok=True)
         self.run_case(case)
 
@@ -709,7 +715,6 @@ class MeshTest(Case):
     # round-off test |f - iso| > 1e6 maxStep |g| does not fire, Newton walks in a round-off
     # direction until it would leave the grid, and every vertex (all well inside the grid) gets
     # Status 1 OUTSIDE_GRID, stopped for good, instead of 2.
-    @unittest.expectedFailure
     def test_constant_field_equal_to_the_iso_value(self):
         self.run_case(self.constant_field(0.25))
 
@@ -720,7 +725,6 @@ class MeshTest(Case):
     # jumps. At 25ab1f8, t = 0.2, methods 0 and 1: 2 and 5 of 226 vertices Status 1, and one
     # vertex jumps 0.42 (6.5 grid cells) in one step, reported Status 3 (or 0); methods 2 and 3:
     # all Status 2 (before 25ab1f8: 63-75 of 226 Status 1 with every method).
-    @unittest.expectedFailure
     def test_mesh_in_the_constant_region_of_a_metaball(self):
         def case():
             mesh = sphere_mesh((0.75, 0.75, 0.6), 0.1)
@@ -917,7 +921,6 @@ class ParameterTest(Case):
     # is no surface, yet no message: Newton stops NotConverged near the maximum (every vertex
     # of the sphere collapses to r = 0.084 about the ball centre, |SurfaceDistance| 8.7) and
     # NotConverged counts as success, so the vertices are Status 0, then 3, as if tracked.
-    @unittest.expectedFailure
     def test_iso_value_above_the_field_maximum(self):
         def case():
             mesh = sphere_mesh()
@@ -938,7 +941,6 @@ class ParameterTest(Case):
     # 130-180 of the 226 vertices of a sphere well inside the grid are flagged OUTSIDE_GRID
     # (stopped for good) after one or two steps of a plain translation. NeighbourhoodRadius 1e3
     # does the same to 159 of 226.
-    @unittest.expectedFailure
     def test_wild_velocity_is_not_outside_the_grid(self):
         def case():
             mesh = sphere_mesh()

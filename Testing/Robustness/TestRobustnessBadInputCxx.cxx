@@ -2,12 +2,11 @@
 // AddressSanitizer + UndefinedBehaviorSanitizer with leak checking): NaN/Inf fields, empty and
 // cell-less meshes, meshes off and partly off the grid, vertices leaving the grid, constant
 // fields, a grid change, bad time steps, non-triangle, degenerate and non-manifold meshes,
-// non-finite mesh points, extreme parameters, with every velocity method. Each case checks the
-// invariants of RobustnessTestUtilities.h and its documented message (docs/ROBUSTNESS.md).
+// non-finite mesh points, out-of-range point ids, extreme parameters, an iso value outside the
+// field's range, with every velocity method. Each case checks the invariants of
+// RobustnessTestUtilities.h and its documented message (docs/ROBUSTNESS.md).
 //
-// Usage: TestRobustnessBadInputCxx [--known-bugs]
-//   --known-bugs  also runs the cases of known, reported bugs (they fail, or, under
-//                 AddressSanitizer, abort with a report): out-of-range point ids in the mesh.
+// Usage: TestRobustnessBadInputCxx
 #include "RobustnessTestUtilities.h"
 
 #include "vtkSurfaceTracker.h"
@@ -223,8 +222,30 @@ void ConstantFields()
     Run r;
     r.tracker->SetVelocityMethod(method);
     r.SetMesh(Sphere({ 0.75, 0.75, 0.6 }, 0.1));
-    CheckOutput(Method("mesh in the constant region of a metaball", method), r.Update(), r.mesh,
-      false);
+    const std::string name = Method("mesh in the constant region of a metaball", method);
+    const auto counts = CheckOutput(name, r.Update(), r.mesh, false);
+    Check(counts[2] == r.mesh->GetNumberOfPoints(), name + ": expected all Status 2");
+  }
+  // A field equal to the iso value everywhere: value and gradient are round-off.
+  for (int method = 0; method < 4; ++method)
+  {
+    Run r;
+    r.source->Function = [](double, double, double, double) { return 0.25; };
+    r.tracker->SetIsoValue(0.25);
+    r.tracker->SetVelocityMethod(method);
+    r.SetMesh(DefaultSphere());
+    const std::string name = Method("constant field equal to the iso value", method);
+    const auto counts = CheckOutput(name, r.Update(), r.mesh, false);
+    Check(counts[2] == r.mesh->GetNumberOfPoints(), name + ": expected all Status 2");
+  }
+  // An iso value above the field's maximum: no surface; a warning, and no vertex "tracked".
+  {
+    Run r;
+    r.tracker->SetIsoValue(5.0);
+    r.SetMesh(DefaultSphere());
+    const auto counts = CheckOutput("iso value above the maximum", r.Update(), r.mesh, false);
+    Check(counts[2] == r.mesh->GetNumberOfPoints(), "iso value above the maximum: expected all Status 2");
+    Check(r.log->Has(r.log->Warnings, "outside the range"), "iso value above the maximum: no warning");
   }
 }
 
@@ -399,10 +420,10 @@ void ExtremeParameters()
   }
 }
 
-void KnownBugs()
+void OutOfRangePointIds()
 {
-  // Out-of-range point ids: not checked (vtkSurfaceTracker.cxx TriangleMesh; Fairing.cxx
-  // BuildRings writes rings.offsets[id + 1] out of bounds).
+  // Triangles with point ids outside [0, #points): dropped with a warning (they once made
+  // Fairing.cxx BuildRings write out of bounds).
   for (vtkIdType bad : { vtkIdType(0), vtkIdType(-1) })
   {
     Run r;
@@ -412,15 +433,14 @@ void KnownBugs()
     mesh->GetCellData()->Initialize();
     Label(mesh);
     r.SetMesh(mesh);
-    CheckOutput("out-of-range point id", r.Update(), r.mesh, true);
-    Check(!r.log->Errors.empty(), "out-of-range point id: no error");
+    CheckOutput("out-of-range point id", r.Update(), r.mesh, false);
+    Check(r.log->Has(r.log->Warnings, "do not exist"), "out-of-range point id: no warning");
   }
 }
 }
 
-int main(int argc, char* argv[])
+int main()
 {
-  const bool knownBugs = argc > 1 && std::strcmp(argv[1], "--known-bugs") == 0;
   NonFiniteField();
   EmptyMeshes();
   OffGridMeshes();
@@ -428,10 +448,7 @@ int main(int argc, char* argv[])
   GridAndTime();
   OddMeshes();
   ExtremeParameters();
-  if (knownBugs)
-  {
-    KnownBugs();
-  }
+  OutOfRangePointIds();
   std::printf("TestRobustnessBadInputCxx: %s (%d tracker outputs checked, %d failures)\n",
     Failures() ? "FAILED" : "passed", Checked(), Failures());
   return Failures() ? 1 : 0;

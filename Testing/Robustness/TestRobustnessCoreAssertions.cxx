@@ -2,8 +2,8 @@
 // own assertions are on, as in any Debug build of the project) through one tracking step of a
 // translating metaball with every velocity method, and the per-vertex solve alone. A failed
 // Eigen assertion aborts; the SIGABRT handler turns it into exit status 2 so that CTest can
-// mark the test WILL_FAIL while the bug is open (docs/ROBUSTNESS.md): at the time of writing,
-// Velocity.cxx's SolveDamped asks JacobiSVD for a thin U of a matrix with a fixed number of
+// catch an assertion as a failure (docs/ROBUSTNESS.md, bug 1, fixed): when it was written,
+// Velocity.cxx's SolveDamped asked JacobiSVD for a thin U of a matrix with a fixed number of
 // columns, which Eigen 3.4 forbids (JacobiSVD.h:639 "thin U and V are only available when your
 // matrix has a dynamic number of columns").
 #include "MeshTracker.h"

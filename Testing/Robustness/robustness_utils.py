@@ -127,6 +127,23 @@ def points_of(poly):
 CHECKED = [0]  # outputs checked in this process
 
 
+def check_empty_output_arrays(out, mesh):
+    """An empty output from a warning (no triangles to track) still names every array: the
+    tracker's and the given mesh's point and cell arrays, with no tuples."""
+    if out.GetNumberOfPoints() != 0:
+        raise CaseFailed('expected an empty output')
+    pd, cd = out.GetPointData(), out.GetCellData()
+    for name, comps in ADDED_ARRAYS.items():
+        a = pd.GetArray(name)
+        if a is None or a.GetNumberOfComponents() != comps or a.GetNumberOfTuples() != 0:
+            raise CaseFailed('empty output: array %s missing or not empty' % name)
+    for given, got in ((mesh.GetPointData(), pd), (mesh.GetCellData(), cd)):
+        for i in range(given.GetNumberOfArrays()):
+            name = given.GetArrayName(i)
+            if got.GetAbstractArray(name) is None:
+                raise CaseFailed('empty output: input array %s lost' % name)
+
+
 def check_output(out, mesh=None, empty_ok=False):
     """Asserts the invariants on a tracker output; mesh: the given mesh (or None). Returns a
     summary dict (points, cells, status counts, non-finite given points)."""
