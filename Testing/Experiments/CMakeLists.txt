@@ -1,8 +1,31 @@
-# Experiments (Examples/experiments/): image comparisons of small versions of the paper's Fig. 6
-# rotation and of the attribute-advection rendering (one test per method), numeric checks at
-# reduced size, and `run_all.py --quick` end to end. Label "experiments". Rendering needs an X
-# server: run ctest under xvfb-run (the scripts re-execute themselves under `xvfb-run -a` when
-# DISPLAY is unset).
+# Experiments (Examples/experiments/): image comparisons (C++, vtkRegressionTestImage) of small
+# versions of the paper's Fig. 6 rotation and of the attribute-advection rendering, one test per
+# method; numeric checks at reduced size and `run_all.py --quick` end to end (Python). Label
+# "experiments". Rendering needs an X server: run ctest under xvfb-run.
+add_executable(TestExperimentRendering TestExperimentRendering.cxx)
+target_link_libraries(TestExperimentRendering PRIVATE SurfaceTracking::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingAnnotation VTK::RenderingFreeType
+  VTK::InteractionStyle VTK::TestingRendering)
+vtk_module_autoinit(TARGETS TestExperimentRendering
+  MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
+set(surfacetracking_experiment_tests)
+foreach (kind IN ITEMS Rotation Attributes)
+  string(TOLOWER "${kind}" kind_arg)
+  foreach (method IN ITEMS Normal Total Curvature Rigid)
+    string(TOLOWER "${method}" method_arg)
+    set(name "Experiments.TestExperiment${kind}.${method_arg}")
+    add_test(NAME "${name}"
+      COMMAND TestExperimentRendering "${kind_arg}" "${method_arg}"
+        -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/TestExperiment${kind}${method}.png"
+        -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+    list(APPEND surfacetracking_experiment_tests "${name}")
+  endforeach ()
+endforeach ()
+set_tests_properties(${surfacetracking_experiment_tests} PROPERTIES
+  LABELS "experiments;rendering"
+  TIMEOUT 120)
+
 if (NOT SURFACETRACKING_WRAP_PYTHON)
   return ()
 endif ()
@@ -17,16 +40,6 @@ set(surfacetracking_experiments_env
   "SURFACETRACKING_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary/Experiments")
 
 set(surfacetracking_experiment_tests)
-foreach (kind IN ITEMS Rotation Attributes)
-  string(TOLOWER "${kind}" kind_arg)
-  foreach (method IN ITEMS normal total curvature rigid)
-    set(name "Experiments.TestExperiment${kind}.${method}")
-    add_test(NAME "${name}"
-      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExperimentImages.py"
-              "${kind_arg}" "${method}")
-    list(APPEND surfacetracking_experiment_tests "${name}")
-  endforeach ()
-endforeach ()
 foreach (name IN ITEMS TestExperimentNumbers TestExperimentRunAll)
   add_test(NAME "Experiments.${name}"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${name}.py")
