@@ -458,16 +458,8 @@ struct NamedValue
   const char* Name;
   int Value;
 };
-const NamedValue MethodNames[] = { { "normal", vtkSurfaceTracker::NORMAL_VELOCITY },
-  { "total", vtkSurfaceTracker::TOTAL_VELOCITY },
-  { "curvature", vtkSurfaceTracker::CURVATURE_INVARIANCE },
-  { "rigid", vtkSurfaceTracker::RIGID_COMPLETION } };
 const NamedValue FormulaNames[] = { { "kanatani", vtkSurfaceTracker::KANATANI },
   { "belyaev", vtkSurfaceTracker::BELYAEV } };
-const NamedValue SceneNames[] = { { "rotation", vtkPaperSceneSource::ROTATION },
-  { "translation", vtkPaperSceneSource::TRANSLATION }, { "orbit", vtkPaperSceneSource::ORBIT },
-  { "fused", vtkPaperSceneSource::FUSED_ROTATION }, { "screw", vtkPaperSceneSource::SCREW } };
-
 template <std::size_t N>
 const char* NameOf(const NamedValue (&table)[N], int value)
 {
@@ -494,6 +486,47 @@ int ValueOf(const NamedValue (&table)[N], const std::string& option, const std::
     known += std::string(known.empty() ? "" : ", ") + entry.Name;
   }
   throw UsageError("unknown " + option + " '" + name + "' (one of: " + known + ")");
+}
+
+// Scene and method names come from the module (vtkPaperSceneSource::GetSceneName,
+// vtkSurfaceTracker::GetVelocityMethodName), so the CLI, the viewer and Python agree.
+const char* MethodName(int method)
+{
+  const char* name = vtkSurfaceTracker::GetVelocityMethodName(method);
+  return name ? name : "?";
+}
+
+std::string KnownNames(const char* (*nameOf)(int), int count)
+{
+  std::string known;
+  for (int v = 0; v < count; ++v)
+  {
+    known += std::string(known.empty() ? "" : ", ") + nameOf(v);
+  }
+  return known;
+}
+
+int MethodFromName(const std::string& option, const std::string& name)
+{
+  const int method = vtkSurfaceTracker::GetVelocityMethodFromName(name.c_str());
+  if (method < 0)
+  {
+    throw UsageError("unknown " + option + " '" + name + "' (one of: " +
+      KnownNames(vtkSurfaceTracker::GetVelocityMethodName, vtkSurfaceTracker::RIGID_COMPLETION + 1) +
+      ")");
+  }
+  return method;
+}
+
+int SceneFromName(const std::string& option, const std::string& name)
+{
+  const int scene = vtkPaperSceneSource::GetSceneFromName(name.c_str());
+  if (scene < 0)
+  {
+    throw UsageError("unknown " + option + " '" + name + "' (one of: " +
+      KnownNames(vtkPaperSceneSource::GetSceneName, vtkPaperSceneSource::SCREW + 1) + ")");
+  }
+  return scene;
 }
 
 /// Everything the command line sets. The tracker and scene defaults are read from default
@@ -581,7 +614,7 @@ void PrintUsage(std::ostream& os)
         "Tracking:\n"
         "  --method LIST              normal, total, curvature or rigid, or a comma list run\n"
         "                             in turn, each into DIR/METHOD/ (default "
-     << NameOf(MethodNames, d.Methods.front()) << ")\n"
+     << MethodName(d.Methods.front()) << ")\n"
      << "  --formula NAME             Gaussian curvature: kanatani or belyaev (default "
      << NameOf(FormulaNames, d.Formula) << ")\n"
      << "  --iso V                    iso value of the tracked surface (default " << d.Iso << ")\n"
@@ -667,7 +700,7 @@ std::vector<int> ParseMethods(const std::string& option, const std::string& list
   std::stringstream items(list);
   for (std::string item; std::getline(items, item, ',');)
   {
-    const int method = ValueOf(MethodNames, option, item);
+    const int method = MethodFromName(option, item);
     if (std::find(methods.begin(), methods.end(), method) != methods.end())
     {
       throw UsageError(option + " lists '" + item + "' twice");
@@ -743,7 +776,7 @@ Options ParseArguments(int argc, char* argv[])
     }
     else if (arg == "--scene")
     {
-      o.Scene = ValueOf(SceneNames, "scene", value());
+      o.Scene = SceneFromName("scene", value());
     }
     else if (arg == "--revolutions")
     {
@@ -919,7 +952,7 @@ fs::path MeshFileName(std::size_t k)
 
 fs::path MethodFolder(const Options& o, int method)
 {
-  return o.Methods.size() > 1 ? o.Output / NameOf(MethodNames, method) : o.Output;
+  return o.Methods.size() > 1 ? o.Output / MethodName(method) : o.Output;
 }
 
 /// Refuses (UsageError) when a file the run would write is one of the input files.
@@ -1240,7 +1273,7 @@ Result Track(const Options& o, int method, const Inputs& inputs, const Plan& pla
   vtkSmartPointer<vtkPoints> material;
   double sumOfMeans = 0.0;
   std::vector<std::pair<double, fs::path>> written;
-  Progress progress(o.Quiet, NameOf(MethodNames, method), plan.Times.size());
+  Progress progress(o.Quiet, MethodName(method), plan.Times.size());
 
   for (std::size_t k = 0; k < plan.Times.size(); ++k)
   {
@@ -1315,7 +1348,7 @@ void PrintSummary(const Options& o, const Plan& plan, const std::vector<Result>&
   std::cout << std::fixed;
   for (const Result& r : results)
   {
-    std::cout << "method " << NameOf(MethodNames, r.Method);
+    std::cout << "method " << MethodName(r.Method);
     if (r.Method == vtkSurfaceTracker::CURVATURE_INVARIANCE)
     {
       std::cout << " (formula " << NameOf(FormulaNames, o.Formula) << ")";
@@ -1357,7 +1390,7 @@ void WriteSummaryTable(const fs::path& csv, const std::vector<Result>& results)
   out << std::setprecision(8);
   for (const Result& r : results)
   {
-    out << NameOf(MethodNames, r.Method) << "," << r.Vertices << "," << r.Frames << ",";
+    out << MethodName(r.Method) << "," << r.Vertices << "," << r.Frames << ",";
     if (r.Steps())
     {
       out << r.MillisecondsPerStep();

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace
@@ -107,6 +108,36 @@ const char* vtkPaperSceneSource::GetSceneAsString()
     default:
       return "Unknown";
   }
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+const char* const SceneNames[][2] = { { "translation", "translation" },
+  { "rotation", "three-ball rotation" }, { "orbit", "orbit" }, { "fused", "fused rotation" },
+  { "screw", "screw" } };
+}
+
+const char* vtkPaperSceneSource::GetSceneName(int scene)
+{
+  return scene >= TRANSLATION && scene <= SCREW ? SceneNames[scene][0] : nullptr;
+}
+
+const char* vtkPaperSceneSource::GetSceneTitle(int scene)
+{
+  return scene >= TRANSLATION && scene <= SCREW ? SceneNames[scene][1] : nullptr;
+}
+
+int vtkPaperSceneSource::GetSceneFromName(const char* name)
+{
+  for (int s = TRANSLATION; name && s <= SCREW; ++s)
+  {
+    if (std::strcmp(name, SceneNames[s][0]) == 0)
+    {
+      return s;
+    }
+  }
+  return -1;
 }
 
 //------------------------------------------------------------------------------

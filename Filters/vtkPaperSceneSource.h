@@ -95,6 +95,19 @@ public:
 
   ///@{
   /**
+   * Names of the scenes, for command lines and labels: GetSceneName gives the short name
+   * ("translation", "rotation", "orbit", "fused", "screw"), GetSceneTitle the title
+   * ("translation", "three-ball rotation", "orbit", "fused rotation", "screw"); both return
+   * nullptr for a value that is not a scene. GetSceneFromName is the inverse of GetSceneName (-1
+   * for an unknown name).
+   */
+  static const char* GetSceneName(int scene);
+  static const char* GetSceneTitle(int scene);
+  static int GetSceneFromName(const char* name);
+  ///@}
+
+  ///@{
+  /**
    * The ball radius sigma, the unit of length of every scene: all particle radii, positions,
    * CircleRadius and speeds scale with it. Positive. Default 1.
    */

@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace
@@ -792,6 +793,38 @@ int vtkSurfaceTracker::RequestData(
       outputVector->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+const char* const VelocityMethodNames[][2] = { { "normal", "normal velocity" },
+  { "total", "total velocity" }, { "curvature", "curvature invariance" },
+  { "rigid", "rigid completion" } };
+}
+
+const char* vtkSurfaceTracker::GetVelocityMethodName(int method)
+{
+  return method >= NORMAL_VELOCITY && method <= RIGID_COMPLETION ? VelocityMethodNames[method][0]
+                                                                 : nullptr;
+}
+
+const char* vtkSurfaceTracker::GetVelocityMethodTitle(int method)
+{
+  return method >= NORMAL_VELOCITY && method <= RIGID_COMPLETION ? VelocityMethodNames[method][1]
+                                                                 : nullptr;
+}
+
+int vtkSurfaceTracker::GetVelocityMethodFromName(const char* name)
+{
+  for (int m = NORMAL_VELOCITY; name && m <= RIGID_COMPLETION; ++m)
+  {
+    if (std::strcmp(name, VelocityMethodNames[m][0]) == 0)
+    {
+      return m;
+    }
+  }
+  return -1;
 }
 
 //------------------------------------------------------------------------------

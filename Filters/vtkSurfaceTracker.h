@@ -111,6 +111,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Names of the velocity methods, for command lines and labels: GetVelocityMethodName gives the
+   * short name ("normal", "total", "curvature", "rigid"), GetVelocityMethodTitle the title
+   * ("normal velocity", "total velocity", "curvature invariance", "rigid completion"); both
+   * return nullptr for a value that is not a method. GetVelocityMethodFromName is the inverse of
+   * GetVelocityMethodName (-1 for an unknown name).
+   */
+  static const char* GetVelocityMethodName(int method);
+  static const char* GetVelocityMethodTitle(int method);
+  static int GetVelocityMethodFromName(const char* name);
+  ///@}
+
+  ///@{
   /// RIGID_COMPLETION: radius of the neighbourhood whose rigid motion completes each vertex's
   /// velocity, in units of the initial surface's median radius of curvature (1 = the radius of
   /// a sphere of the blob's typical curvature). Larger follows rigid motion better and true

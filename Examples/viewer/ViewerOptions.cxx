@@ -7,54 +7,36 @@
 
 namespace
 {
-struct NamedValue
+// Scene and method names come from the module (vtkPaperSceneSource::GetSceneName,
+// vtkSurfaceTracker::GetVelocityMethodName), so the CLI, the viewer and Python agree.
+template <typename NameOf, typename FromName>
+int ValueOf(NameOf nameOf, FromName fromName, int count, const std::string& option,
+  const std::string& name)
 {
-  const char* Name;
-  int Value;
-  const char* Title;
-};
-
-const NamedValue SceneNames[] = {
-  { "rotation", vtkPaperSceneSource::ROTATION, "three-ball rotation" },
-  { "translation", vtkPaperSceneSource::TRANSLATION, "translation" },
-  { "orbit", vtkPaperSceneSource::ORBIT, "orbit" },
-  { "fused", vtkPaperSceneSource::FUSED_ROTATION, "fused rotation" },
-  { "screw", vtkPaperSceneSource::SCREW, "screw" },
-};
-
-const NamedValue MethodNames[] = {
-  { "normal", vtkSurfaceTracker::NORMAL_VELOCITY, "normal velocity" },
-  { "total", vtkSurfaceTracker::TOTAL_VELOCITY, "total velocity" },
-  { "curvature", vtkSurfaceTracker::CURVATURE_INVARIANCE, "curvature invariance" },
-  { "rigid", vtkSurfaceTracker::RIGID_COMPLETION, "rigid completion" },
-};
-
-template <std::size_t N>
-const NamedValue* Find(const NamedValue (&table)[N], int value)
-{
-  for (const NamedValue& entry : table)
+  const int value = fromName(name.c_str());
+  if (value >= 0)
   {
-    if (entry.Value == value)
-    {
-      return &entry;
-    }
+    return value;
   }
-  return nullptr;
-}
-
-template <std::size_t N>
-int ValueOf(const NamedValue (&table)[N], const std::string& option, const std::string& name)
-{
   std::string known;
-  for (const NamedValue& entry : table)
+  for (int v = 0; v < count; ++v)
   {
-    if (name == entry.Name)
-    {
-      return entry.Value;
-    }
-    known += std::string(known.empty() ? "" : ", ") + entry.Name;
+    known += std::string(known.empty() ? "" : ", ") + nameOf(v);
   }
   throw UsageError(option + ": unknown value '" + name + "' (one of: " + known + ")");
+}
+
+int SceneFromName(const std::string& option, const std::string& name)
+{
+  return ValueOf(vtkPaperSceneSource::GetSceneName, vtkPaperSceneSource::GetSceneFromName,
+    vtkPaperSceneSource::SCREW + 1, option, name);
+}
+
+int MethodFromName(const std::string& option, const std::string& name)
+{
+  return ValueOf(vtkSurfaceTracker::GetVelocityMethodName,
+    vtkSurfaceTracker::GetVelocityMethodFromName, vtkSurfaceTracker::RIGID_COMPLETION + 1, option,
+    name);
 }
 
 int ParseInt(const std::string& option, const std::string& text, int lo, int hi)
@@ -100,20 +82,20 @@ void ParseSize(const std::string& option, const std::string& text, int& width, i
 
 const char* SceneName(int scene)
 {
-  const NamedValue* entry = Find(SceneNames, scene);
-  return entry ? entry->Name : "?";
+  const char* name = vtkPaperSceneSource::GetSceneName(scene);
+  return name ? name : "?";
 }
 
 const char* MethodName(int method)
 {
-  const NamedValue* entry = Find(MethodNames, method);
-  return entry ? entry->Name : "?";
+  const char* name = vtkSurfaceTracker::GetVelocityMethodName(method);
+  return name ? name : "?";
 }
 
 const char* MethodTitle(int method)
 {
-  const NamedValue* entry = Find(MethodNames, method);
-  return entry ? entry->Title : "?";
+  const char* title = vtkSurfaceTracker::GetVelocityMethodTitle(method);
+  return title ? title : "?";
 }
 
 void PrintViewerUsage(std::ostream& os)
@@ -199,7 +181,7 @@ ViewerOptions ParseViewerOptions(int argc, char* argv[])
     };
     if (arg == "--scene")
     {
-      o.Scene = ValueOf(SceneNames, arg, next());
+      o.Scene = SceneFromName(arg, next());
     }
     else if (arg == "--grid")
     {
@@ -215,7 +197,7 @@ ViewerOptions ParseViewerOptions(int argc, char* argv[])
     }
     else if (arg == "--method")
     {
-      o.Method = ValueOf(MethodNames, arg, next());
+      o.Method = MethodFromName(arg, next());
     }
     else if (arg == "--colour" || arg == "--color")
     {

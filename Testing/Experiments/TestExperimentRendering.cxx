@@ -46,7 +46,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <string>
 
 namespace
@@ -58,10 +57,6 @@ constexpr double ErrorRange = 50.0; // % of the ball radius, the colour scale's 
 constexpr double StripeWidth = 0.25; // ball radii
 constexpr double TCoordScale = 0.25; // (u, v) = (x, y) * scale + 0.5
 constexpr double Background[3] = { 0.32, 0.34, 0.43 };
-
-const char* const MethodNames[] = { "normal", "total", "curvature", "rigid" };
-const char* const MethodLabels[] = { "normal velocity", "total velocity", "curvature invariance",
-  "rigid completion" };
 
 int Stripe(const double x[3])
 {
@@ -229,14 +224,7 @@ int main(int argc, char* argv[])
     return 2;
   }
   const std::string kind = argv[1];
-  int method = -1;
-  for (int m = 0; m < 4; ++m)
-  {
-    if (std::strcmp(argv[2], MethodNames[m]) == 0)
-    {
-      method = m;
-    }
-  }
+  const int method = vtkSurfaceTracker::GetVelocityMethodFromName(argv[2]);
   if ((kind != "rotation" && kind != "attributes") || method < 0)
   {
     std::printf("unknown kind or method: %s %s\n", argv[1], argv[2]);
@@ -308,7 +296,7 @@ int main(int argc, char* argv[])
   tracked->GetPointData()->AddArray(error);
   const double meanError = n ? sum / n : 0.0;
   std::printf("%s, %s: %lld vertices, mean error at the end %.3f %% of the ball radius\n",
-    kind.c_str(), MethodLabels[method], static_cast<long long>(n), meanError);
+    kind.c_str(), vtkSurfaceTracker::GetVelocityMethodTitle(method), static_cast<long long>(n), meanError);
   if (n < 500)
   {
     return Fail("too few vertices tracked");
@@ -332,7 +320,7 @@ int main(int argc, char* argv[])
   {
     window->SetSize(390, 260);
     const double viewport[4] = { 0.0, 0.0, 300.0 / 390.0, 1.0 };
-    auto renderer = Panel(tracked, viewport, MethodLabels[method], viewBounds, -30.0, 40.0, 2.0);
+    auto renderer = Panel(tracked, viewport, vtkSurfaceTracker::GetVelocityMethodTitle(method), viewBounds, -30.0, 40.0, 2.0);
     auto lut = ErrorLookupTable();
     vtkPolyDataMapper* mapper = MapperOf(renderer);
     mapper->SetScalarModeToUsePointFieldData();
@@ -407,7 +395,7 @@ int main(int argc, char* argv[])
     vtkNew<vtkPolyData> textured;
     textured->ShallowCopy(tracked);
     tracked->GetPointData()->SetActiveScalars("Stripes");
-    auto stripesView = Panel(tracked, left, MethodLabels[method], viewBounds, -10.0, 62.0, 2.1);
+    auto stripesView = Panel(tracked, left, vtkSurfaceTracker::GetVelocityMethodTitle(method), viewBounds, -10.0, 62.0, 2.1);
     vtkPolyDataMapper* mapper = MapperOf(stripesView);
     mapper->SetScalarModeToUsePointFieldData();
     mapper->SelectColorArray("Stripes");

@@ -80,6 +80,19 @@ class TestPaperSceneSource(unittest.TestCase):
             self.assertEqual(source.GetScene(), SCENES[name])
             self.assertEqual(source.GetSceneAsString(), name)
 
+    def test_scene_names(self):
+        # The short names the CLI and the viewer accept, and their titles.
+        names = ["translation", "rotation", "orbit", "fused", "screw"]
+        for scene, name in enumerate(names):
+            self.assertEqual(vtkPaperSceneSource.GetSceneName(scene), name)
+            self.assertEqual(vtkPaperSceneSource.GetSceneFromName(name), scene)
+        self.assertEqual(vtkPaperSceneSource.GetSceneTitle(vtkPaperSceneSource.ROTATION),
+                         "three-ball rotation")
+        for bad in (-1, len(names)):
+            self.assertIsNone(vtkPaperSceneSource.GetSceneName(bad))
+            self.assertIsNone(vtkPaperSceneSource.GetSceneTitle(bad))
+        self.assertEqual(vtkPaperSceneSource.GetSceneFromName("Rotation"), -1)
+
     def test_time_steps(self):
         source = vtkPaperSceneSource()
         source.UpdateInformation()

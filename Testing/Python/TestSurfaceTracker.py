@@ -114,6 +114,20 @@ class OutputTest(unittest.TestCase):
                         0.05 * p.spacing)
 
 
+class NamesTest(unittest.TestCase):
+    def test_velocity_method_names(self):
+        # The short names the CLI and the viewer accept, and their titles.
+        names = ["normal", "total", "curvature", "rigid"]
+        titles = ["normal velocity", "total velocity", "curvature invariance", "rigid completion"]
+        for method, (name, title) in enumerate(zip(names, titles)):
+            self.assertEqual(vtkSurfaceTracker.GetVelocityMethodName(method), name)
+            self.assertEqual(vtkSurfaceTracker.GetVelocityMethodTitle(method), title)
+            self.assertEqual(vtkSurfaceTracker.GetVelocityMethodFromName(name), method)
+        for bad in (-1, len(names)):
+            self.assertIsNone(vtkSurfaceTracker.GetVelocityMethodName(bad))
+        self.assertEqual(vtkSurfaceTracker.GetVelocityMethodFromName("rigid completion"), -1)
+
+
 class AccuracyTest(unittest.TestCase):
     """Mean error over all frames against the exact rigid motion of the scene."""
 
