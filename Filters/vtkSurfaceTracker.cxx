@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace
@@ -404,6 +405,50 @@ vtkDoubleArray* AddArray(vtkPointData* pd, const char* name, int components, vtk
   pd->AddArray(a);
   return a;
 }
+
+// The tracker's point arrays, n tuples each.
+struct TrackerArrays
+{
+  vtkDoubleArray* Velocity;
+  vtkDoubleArray* NormalSpeed;
+  vtkDoubleArray* Residual;
+  vtkDoubleArray* Determinacy;
+  vtkDoubleArray* SurfaceDistance;
+  vtkDoubleArray* FairingDisplacement;
+  vtkDoubleArray* Displacement;
+  vtkUnsignedCharArray* Status;
+};
+
+TrackerArrays AddTrackerArrays(vtkPointData* pd, vtkIdType n)
+{
+  TrackerArrays a;
+  a.Velocity = AddArray(pd, "Velocity", 3, n);
+  a.NormalSpeed = AddArray(pd, "NormalSpeed", 1, n);
+  a.Residual = AddArray(pd, "Residual", 1, n);
+  a.Determinacy = AddArray(pd, "Determinacy", 1, n);
+  a.SurfaceDistance = AddArray(pd, "SurfaceDistance", 1, n);
+  a.FairingDisplacement = AddArray(pd, "FairingDisplacement", 1, n);
+  a.Displacement = AddArray(pd, "Displacement", 3, n);
+  vtkNew<vtkUnsignedCharArray> status;
+  status->SetName("Status");
+  status->SetNumberOfTuples(n);
+  pd->AddArray(status);
+  a.Status = status;
+  return a;
+}
+
+// An empty output that still has every array a user filters on: the surface input's point and
+// cell arrays and the tracker's own, with no tuples.
+void EmptyOutput(vtkPolyData* output, vtkPolyData* surface)
+{
+  output->Initialize();
+  if (surface)
+  {
+    output->GetPointData()->CopyAllocate(surface->GetPointData(), 0);
+    output->GetCellData()->CopyAllocate(surface->GetCellData(), 0);
+  }
+  AddTrackerArrays(output->GetPointData(), 0);
+}
 }
 
 //------------------------------------------------------------------------------
@@ -470,11 +515,12 @@ int vtkSurfaceTracker::RequestData(
       {
         vtkWarningMacro("the surface input is empty: the output is empty");
         finish();
-        output->Initialize();
+        EmptyOutput(output, surface);
         return 1;
       }
+      const bool polygons = surface->GetNumberOfPolys() > 0 && surface->GetPolys()->IsHomogeneous() != 3;
       const bool onlyTriangles = surface->GetNumberOfVerts() == 0 && surface->GetNumberOfLines() == 0 &&
-        surface->GetNumberOfStrips() == 0 && surface->GetPolys()->IsHomogeneous() == 3;
+        surface->GetNumberOfStrips() == 0 && !polygons;
       if (onlyTriangles)
       {
         mesh = surface;
@@ -485,7 +531,7 @@ int vtkSurfaceTracker::RequestData(
         {
           vtkWarningMacro("the surface input has vertex or line cells: they are dropped");
         }
-        if (surface->GetNumberOfStrips() || surface->GetPolys()->IsHomogeneous() != 3)
+        if (surface->GetNumberOfStrips() || polygons)
         {
           vtkWarningMacro("the surface input has polygons or strips: they are triangulated");
         }
@@ -531,7 +577,7 @@ int vtkSurfaceTracker::RequestData(
                                   : "the first frame has no surface at the iso value")
                       << ": the output is empty");
       finish();
-      output->Initialize();
+      EmptyOutput(output, surface);
       return 1;
     }
     in.Structure = vtkSmartPointer<vtkPolyData>::New();
@@ -545,6 +591,19 @@ int vtkSurfaceTracker::RequestData(
     {
       vtkWarningMacro(<< nonFinitePoints << " points of the surface input have non-finite "
                                            "coordinates: they stay as given (Status DEGENERATE)");
+    }
+    if (surface)
+    {
+      double range[2];
+      scalars->GetFiniteRange(range, 0);
+      if (!(this->IsoValue >= range[0] && this->IsoValue <= range[1]))
+      {
+        vtkWarningMacro(<< "the iso value " << this->IsoValue << " is outside the range [" << range[0]
+                        << ", " << range[1] << "] of the field at time "
+                        << in.TimeOf(in.RequestedIndex)
+                        << ": there is no surface to track; vertices that cannot reach one stay "
+                           "as given (Status DEGENERATE)");
+      }
     }
     in.Tracker.SetMesh(std::move(points), std::move(triangles));
     in.Tracker.ProjectOntoSurface(frame, this->IsoValue, options, SMPFor);
@@ -613,18 +672,15 @@ int vtkSurfaceTracker::RequestData(
   }
   output->SetPoints(points);
 
-  vtkPointData* pd = output->GetPointData();
-  vtkDoubleArray* velocity = AddArray(pd, "Velocity", 3, n);
-  vtkDoubleArray* normalSpeed = AddArray(pd, "NormalSpeed", 1, n);
-  vtkDoubleArray* residual = AddArray(pd, "Residual", 1, n);
-  vtkDoubleArray* determinacy = AddArray(pd, "Determinacy", 1, n);
-  vtkDoubleArray* distance = AddArray(pd, "SurfaceDistance", 1, n);
-  vtkDoubleArray* fairing = AddArray(pd, "FairingDisplacement", 1, n);
-  vtkDoubleArray* displacement = AddArray(pd, "Displacement", 3, n);
-  vtkNew<vtkUnsignedCharArray> status;
-  status->SetName("Status");
-  status->SetNumberOfTuples(n);
-  pd->AddArray(status);
+  const TrackerArrays arrays = AddTrackerArrays(output->GetPointData(), n);
+  vtkDoubleArray* velocity = arrays.Velocity;
+  vtkDoubleArray* normalSpeed = arrays.NormalSpeed;
+  vtkDoubleArray* residual = arrays.Residual;
+  vtkDoubleArray* determinacy = arrays.Determinacy;
+  vtkDoubleArray* distance = arrays.SurfaceDistance;
+  vtkDoubleArray* fairing = arrays.FairingDisplacement;
+  vtkDoubleArray* displacement = arrays.Displacement;
+  vtkUnsignedCharArray* status = arrays.Status;
 
   const auto& V = in.Tracker.Velocity();
   const auto& S = in.Tracker.Status();
@@ -666,6 +722,38 @@ int vtkSurfaceTracker::RequestData(
       outputVector->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+const char* const VelocityMethodNames[][2] = { { "normal", "normal velocity" },
+  { "total", "total velocity" }, { "curvature", "curvature invariance" },
+  { "rigid", "rigid completion" } };
+}
+
+const char* vtkSurfaceTracker::GetVelocityMethodName(int method)
+{
+  return method >= NORMAL_VELOCITY && method <= RIGID_COMPLETION ? VelocityMethodNames[method][0]
+                                                                 : nullptr;
+}
+
+const char* vtkSurfaceTracker::GetVelocityMethodTitle(int method)
+{
+  return method >= NORMAL_VELOCITY && method <= RIGID_COMPLETION ? VelocityMethodNames[method][1]
+                                                                 : nullptr;
+}
+
+int vtkSurfaceTracker::GetVelocityMethodFromName(const char* name)
+{
+  for (int m = NORMAL_VELOCITY; name && m <= RIGID_COMPLETION; ++m)
+  {
+    if (std::strcmp(name, VelocityMethodNames[m][0]) == 0)
+    {
+      return m;
+    }
+  }
+  return -1;
 }
 
 //------------------------------------------------------------------------------
