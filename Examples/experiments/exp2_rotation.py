@@ -1,11 +1,14 @@
-"""Experiment 2 (paper Fig. 6): rigid rotations, the four methods, default tracker settings.
+"""Experiment 2 (paper Fig. 6): rigid rotations and a non-rigid motion, the four methods, default
+tracker settings.
 
 The paper's three balls rotating about their centre for 3 revolutions (fairing 10), and beside it
-the FUSED_ROTATION (one blob) and SCREW (four unequal balls, rotation + drift along z) scenes.
+the FUSED_ROTATION (one blob) and SCREW (four unequal balls, rotation + drift along z) scenes, and
+NONRIGID (the three balls under a time-varying affine map, 2 periods: they move apart and back
+together at different speeds and deform; warped.py).
 Errors: mean over all frames and after the whole revolutions; renderings of the initial mesh and of
 each method's result (coloured by the vertex error), side by side.
 
-    python3 exp2_rotation.py [--scenes rotation,fused_rotation,screw] [--grid 48] [--frames 120]
+    python3 exp2_rotation.py [--scenes rotation,fused_rotation,screw,nonrigid] [--grid 48] [--frames 120]
 """
 import os
 import sys
@@ -18,7 +21,7 @@ import scenes
 
 NAME = 'exp2_rotation'
 TITLE = 'Experiment 2: rotation (paper Fig. 6), fused rotation and screw motion'
-SCENE_NAMES = ['rotation', 'fused_rotation', 'screw']
+SCENE_NAMES = ['rotation', 'fused_rotation', 'screw', 'nonrigid']
 ERROR_RANGE = 50.0  # colour range of the renderings, % sigma
 
 
@@ -101,7 +104,7 @@ def report(args, results):
                     **plots.method_style(m, markevery=max(1, len(t) // 12)))
         ax.set_yscale('log')
         ax.set_title(scene, fontsize=10)
-        ax.set_xlabel('revolutions')
+        ax.set_xlabel('periods of A(t)' if scene == 'nonrigid' else 'revolutions')
         ax.set_ylabel('mean vertex error (% sigma)')
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7)

@@ -47,6 +47,13 @@ SCENES = {
     # each run to about a minute.
     'orbit': dict(scene=int(vtkPaperSceneSource.ORBIT), revolutions=30.0, grid=32,
                   paper='Fig. 8/9', title='one ball orbiting'),
+    # Not rigid: the ROTATION scene's three balls at t = 0 seen through a time-varying affine map
+    # A(t) (warped.py): x stretched by 1 + a sin(2 pi t), xy shear b sin(4 pi t), z squeezed by
+    # 1 - c sin(2 pi t). The balls move apart and back together at different speeds and deform;
+    # exact motion x = A(t) x0. 'revolutions' = periods of A.
+    'nonrigid': dict(scene=None, warp=dict(stretch=0.35, shear=0.25, squeeze=0.2),
+                     revolutions=2.0, grid=GRID, paper='-',
+                     title='three balls moving apart and together (affine warp, not rigid)'),
 }
 
 # --quick: every experiment at a size that runs in seconds (for the tests; the numbers are not
@@ -87,6 +94,14 @@ def scene_config(name, quick=False, **overrides):
 
 
 def make_source(name, frames, revolutions):
+    """The scene's source: a vtkPaperSceneSource, or for a warped scene a warped.WarpedBalls
+    (same GetNumberOfTimeSteps / GetSuggestedBounds / GetSuggestedThreshold / TransformPoints)."""
+    warp = SCENES[name].get('warp')
+    if warp is not None:
+        import warped
+        c, r, w = particles('rotation')  # the paper's three balls at t = 0
+        return warped.WarpedBalls(c, r, w, vtkPaperSceneSource().GetSuggestedThreshold(),
+                                  frames_per_period=frames, periods=revolutions, **warp)
     source = vtkPaperSceneSource()
     source.SetScene(SCENES[name]['scene'])
     source.SetBallRadius(BALL_RADIUS)
@@ -120,8 +135,12 @@ class Pipeline:
     def __init__(self, cfg, method='curvature', tracker_params=None, surface=None):
         self.cfg = cfg
         self.source = make_source(cfg['name'], cfg['frames'], cfg['revolutions'])
-        self.field = vtkMetaballField()
-        self.field.SetInputConnection(self.source.GetOutputPort())
+        if SCENES[cfg['name']].get('warp') is not None:
+            import warped
+            self.field = warped.WarpedField(self.source)
+        else:
+            self.field = vtkMetaballField()
+            self.field.SetInputConnection(self.source.GetOutputPort())
         self.bounds, self.dims, self.spacing = grid_geometry(self.source, cfg['grid'])
         self.field.SetModelBounds(self.bounds)
         self.field.SetSampleDimensions(self.dims)
@@ -160,15 +179,20 @@ def describe(names=None, cfgs=None):
              '  mesh = Flying Edges contour of frame 0 on the field grid (mesh resolution = grid)']
     cfgs = cfgs or [scene_config(n) for n in (names or SCENES)]
     for cfg in cfgs:
-        c, r, w = particles(cfg['name'])
+        warp = SCENES[cfg['name']].get('warp')
+        c, r, w = particles('rotation' if warp else cfg['name'])
         src = make_source(cfg['name'], cfg['frames'], cfg['revolutions'])
         bounds, dims, h = grid_geometry(src, cfg['grid'])
-        unit = 'periods' if cfg['name'] == 'translation' else 'revolutions'
+        unit = 'periods' if cfg['name'] in ('translation', 'nonrigid') else 'revolutions'
         lines.append('  %s (%s, paper %s): %g %s x %d frames/%s, grid %dx%dx%d '
                      '(h = %.4f sigma), threshold T = %g' % (
                          cfg['name'], cfg['title'], cfg['paper'], cfg['revolutions'], unit,
                          cfg['frames'], unit[:-1], dims[0], dims[1], dims[2], h,
                          src.GetSuggestedThreshold()))
+        if warp:
+            lines.append('      the rotation scene\'s balls at t = 0 under A(t) = [[1 + a sin 2pi t, '
+                         'b sin 4pi t, 0], [0, 1, 0], [0, 0, 1 - c sin 2pi t]], a = %g, b = %g, '
+                         'c = %g' % (warp['stretch'], warp['shear'], warp['squeeze']))
         for i in range(len(r)):
             lines.append('      ball %d: centre (%.3f, %.3f, %.3f), radius %.2f, weight %.2f'
                          % (i, c[i, 0], c[i, 1], c[i, 2], r[i], w[i]))

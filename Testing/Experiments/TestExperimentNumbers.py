@@ -5,6 +5,8 @@
   normal velocity is far off;
 - orbit (experiment 4, half a revolution, no fairing): total velocity, curvature invariance and rigid
   completion keep the ball, normal velocity loses it;
+- non-rigid scene (experiment 2's `nonrigid`: the three balls under a time-varying affine map,
+  half a period): rigid completion no worse than curvature invariance;
 - convergence (experiment 7): halving the grid spacing and the frame step together cuts the
   error of rigid completion by more than 2x (order > 1).
 """
@@ -59,6 +61,17 @@ class Orbit(unittest.TestCase):
         for m in ('total', 'curvature', 'rigid'):
             self.assertLess(e[m], 1.5, m)
         self.assertGreater(e['normal'], 20.0)
+
+
+class NonRigid(unittest.TestCase):
+    SIZE = dict(grid=32, frames=48, revolutions=0.5)
+
+    def test_rigid_no_worse_than_curvature(self):
+        e = {m: error('nonrigid', m, **self.SIZE) for m in ('curvature', 'rigid')}
+        # measured: curvature 9.70 / 13.98, rigid 5.86 / 7.91 % sigma (mean / end)
+        self.assertLessEqual(e['rigid'][0], e['curvature'][0])
+        self.assertLessEqual(e['rigid'][1], e['curvature'][1])
+        self.assertLess(e['rigid'][0], 7.0)  # a regression of ~20 % fails
 
 
 class Convergence(unittest.TestCase):
