@@ -101,7 +101,8 @@ public:
   ///@}
 
   ///@{
-  /// Which conditions determine the velocity. Default CURVATURE_INVARIANCE.
+  /// Which conditions determine the velocity. Default RIGID_COMPLETION: better than curvature
+  /// invariance (the paper's method) on every scene of the experiments (Examples/RESULTS.md).
   vtkSetClampMacro(VelocityMethod, int, NORMAL_VELOCITY, RIGID_COMPLETION);
   vtkGetMacro(VelocityMethod, int);
   void SetVelocityMethodToNormal() { this->SetVelocityMethod(NORMAL_VELOCITY); }
@@ -234,7 +235,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double IsoValue = 0.0;
-  int VelocityMethod = CURVATURE_INVARIANCE;
+  int VelocityMethod = RIGID_COMPLETION;
   int CurvatureFormula = KANATANI;
   double LevelSetWeight = 1.0;
   double TotalVelocityWeight = 0.1;

@@ -296,7 +296,7 @@
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty command="SetVelocityMethod"
-                         default_values="2"
+                         default_values="3"
                          name="VelocityMethod"
                          number_of_elements="1">
         <!-- One Entry per vtkSurfaceTracker::VelocityMethods value; the rigid-completion
@@ -308,7 +308,7 @@
           <Entry text="Rigid completion" value="3" />
         </EnumerationDomain>
         <Documentation>
-          Which conditions determine the velocity. Default Curvature invariance. Normal:
+          Which conditions determine the velocity. Default Rigid completion. Normal:
           v = -f_t grad f / |grad f|^2 (paper Eq. 4), no tangential part. Total velocity: level
           set and unit-normal invariance [Stam and Schmidt 2011]. Curvature invariance: all six
           rows (level set, total velocity, Gaussian and mean curvature invariance), weighted

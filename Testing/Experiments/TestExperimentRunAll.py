@@ -55,7 +55,7 @@ class RunAllQuick(unittest.TestCase):
     def test_csv(self):
         with open(os.path.join(OUT, 'exp2_rotation.csv')) as f:
             rows = list(csv.DictReader(f))
-        self.assertEqual(len(rows), 12)  # 3 scenes x 4 methods
+        self.assertEqual(len(rows), 16)  # 4 scenes x 4 methods
         self.assertEqual({r['method'] for r in rows}, {'normal', 'total', 'curvature', 'rigid'})
         for r in rows:
             self.assertGreaterEqual(float(r['mean_err']), 0.0)

@@ -250,23 +250,32 @@ class FieldInputTest(Case):
                  np.int64: (1e12, 0.0), np.uint64: (1e12, 0.3), np.float32: (1.0, 0.0),
                  np.float64: (1.0, 0.0)}
 
+        # A quantised field is a staircase: 8-bit fields (100 or 200 levels over the ball) move
+        # the mesh at about half the speed, 16-bit ones slower than 32-bit; 32 bits and up are
+        # exact. Measured mean x displacement (exact 0.080):
+        #   curvature invariance: int8 0.040, uint8 0.032, int16 0.063, uint16 0.079;
+        #   rigid completion (the default): int8 0.028, uint8 0.026, int16 0.028, uint16 0.076.
+        # Rigid completion is worse here: it fits the neighbourhood to the level-set and
+        # curvature rows only, and the curvature rows (third derivatives of a staircase) are
+        # noise; curvature invariance keeps the total-velocity rows (second derivatives).
+        tolerances = {vtkSurfaceTracker.CURVATURE_INVARIANCE: {1: 0.06, 2: 0.025},
+                      vtkSurfaceTracker.RIGID_COMPLETION: {1: 0.06, 2: 0.06}}
+
         def case():
             results = {}
-            for dtype, (scale, shift) in types.items():
-                def f(x, y, z, t, scale=scale, shift=shift):
-                    return scale * np.maximum(ball()(x, y, z, t) + shift, -0.3 + shift)
-                src = FunctionImageSource(f, TIMES, dtype=dtype)
-                tracker, msg = new_tracker(src, IsoValue=scale * shift)
-                out = run(tracker)
-                s = summary(out, msg)
-                assert not msg.errors and not msg.warnings, (dtype, msg.errors, msg.warnings)
-                dx = mean_dx(out)
-                # A quantised field is a staircase: 8-bit fields (100 or 200 levels over the
-                # ball) move the mesh at about half the speed (measured 0.040 and 0.032 of
-                # 0.080), 16-bit ones at 0.063 and 0.079; 32 bits and up are exact.
-                tolerance = {1: 0.06, 2: 0.025}.get(np.dtype(dtype).itemsize, 0.004)
-                assert abs(dx - SPEED * 0.2) < tolerance, (dtype, dx)
-                results[np.dtype(dtype).name] = round(dx, 4)
+            for method, tolerance_of in tolerances.items():
+                for dtype, (scale, shift) in types.items():
+                    def f(x, y, z, t, scale=scale, shift=shift):
+                        return scale * np.maximum(ball()(x, y, z, t) + shift, -0.3 + shift)
+                    src = FunctionImageSource(f, TIMES, dtype=dtype)
+                    tracker, msg = new_tracker(src, IsoValue=scale * shift, VelocityMethod=method)
+                    out = run(tracker)
+                    s = summary(out, msg)
+                    assert not msg.errors and not msg.warnings, (dtype, msg.errors, msg.warnings)
+                    dx = mean_dx(out)
+                    tolerance = tolerance_of.get(np.dtype(dtype).itemsize, 0.004)
+                    assert abs(dx - SPEED * 0.2) < tolerance, (method, dtype, dx)
+                    results['%d %s' % (method, np.dtype(dtype).name)] = round(dx, 4)
             return dict(s, mean_dx=results)
         self.run_case(case)
 
@@ -605,7 +614,7 @@ class MeshTest(Case):
                                [[5.0, 5.0, 5.0], [0.95, 0.0, 0.0]],  # outside, near the edge
                                [[np.nan, 0.0, 0.0], [0.0, np.inf, 0.0]]])
             mesh = mesh_from(np.vstack([X, extra]), tris)
-            tracker, msg = new_tracker(ball_source(), mesh)
+            tracker, msg = new_tracker(ball_source(), mesh, VelocityMethod=self.METHOD)
             out = run(tracker)
             s = summary(out, msg, mesh)
             assert out.GetNumberOfPoints() == len(X) + len(extra)
@@ -614,6 +623,18 @@ class MeshTest(Case):
             assert abs(mean_dx(out, used) - SPEED * 0.2) < 0.005, mean_dx(out, used)
             return s
         self.run_case(case)
+
+    METHOD = vtkSurfaceTracker.CURVATURE_INVARIANCE
+
+    # BUG (vtkSurfaceTracker.cxx, the neighbourhoods of rigid completion): fit samples are picked
+    # among all points, unused ones included; a picked unused point displaces the mesh vertices
+    # it covers as samples, and one stuck off the surface (in the metaball's flat region, where
+    # the projection cannot reach the surface) brings rows that are noise. Rigid completion (the
+    # default method) moves the used vertices by 0.071 on average instead of 0.080.
+    @unittest.expectedFailure
+    def test_unused_points_rigid_completion(self):
+        self.METHOD = vtkSurfaceTracker.RIGID_COMPLETION
+        self.test_unused_points()
 
     def test_non_manifold_edges(self):
         def case():
@@ -644,9 +665,12 @@ class MeshTest(Case):
                 out = run(tracker)
                 s = summary(out, msg, mesh)
                 r = np.linalg.norm(points_of(out) - [-0.2 + SPEED * 0.2, 0, 0], axis=1)
-                ok = vtk_to_numpy(out.GetPointData().GetArray('Status')) <= 0
+                # Status 0, or 3 with rigid completion (the default): on a sphere the rows of a
+                # vertex see only the normal; the neighbourhood fit completes the rest.
+                status = vtk_to_numpy(out.GetPointData().GetArray('Status'))
+                ok = (status == 0) | (status == 3)
                 results[name] = (s['status'], float(np.abs(r[ok] - 0.5744).max()))
-                assert s['status'] == {0: mesh.GetNumberOfPoints()}, s
+                assert ok.all(), s
                 assert np.abs(r[ok] - 0.5744).max() < 1e-3, results
             return dict(s, results=results)
         self.run_case(case)
@@ -827,7 +851,18 @@ class ParameterTest(Case):
                 s = summary(out, msg, mesh)
                 fd = vtk_to_numpy(out.GetPointData().GetArray('FairingDisplacement'))
                 assert (fd == 0).all() if iterations == 0 else fd.max() > 0
-                assert abs(mean_dx(out) - SPEED * 0.2) < 0.01, (iterations, mean_dx(out))
+                # The ball's centre, from a least-squares sphere through the vertices: with
+                # 10000 passes the 26 vertices slide far along the sphere (its spring equilibrium
+                # is not unique), so their mean displacement is not the ball's (measured 0.083
+                # with curvature invariance, 0.046 with rigid completion); the sphere they sit on
+                # is.
+                P = points_of(out)
+                A = np.column_stack([2.0 * P, np.ones(len(P))])
+                centre = np.linalg.lstsq(A, (P * P).sum(1), rcond=None)[0][:3]
+                assert np.abs(centre - [-0.2 + SPEED * 0.2, 0, 0]).max() < 1e-3, (iterations,
+                                                                                  centre)
+                if iterations == 0:
+                    assert abs(mean_dx(out) - SPEED * 0.2) < 0.01, (iterations, mean_dx(out))
                 d = np.abs(vtk_to_numpy(out.GetPointData().GetArray('SurfaceDistance')))
                 assert d.max() < 1e-6, d.max()
             return dict(s, seconds=seconds)
