@@ -614,7 +614,7 @@ class MeshTest(Case):
                                [[5.0, 5.0, 5.0], [0.95, 0.0, 0.0]],  # outside, near the edge
                                [[np.nan, 0.0, 0.0], [0.0, np.inf, 0.0]]])
             mesh = mesh_from(np.vstack([X, extra]), tris)
-            tracker, msg = new_tracker(ball_source(), mesh, VelocityMethod=self.METHOD)
+            tracker, msg = new_tracker(ball_source(), mesh)
             out = run(tracker)
             s = summary(out, msg, mesh)
             assert out.GetNumberOfPoints() == len(X) + len(extra)
@@ -623,18 +623,6 @@ class MeshTest(Case):
             assert abs(mean_dx(out, used) - SPEED * 0.2) < 0.005, mean_dx(out, used)
             return s
         self.run_case(case)
-
-    METHOD = vtkSurfaceTracker.CURVATURE_INVARIANCE
-
-    # BUG (vtkSurfaceTracker.cxx, the neighbourhoods of rigid completion): fit samples are picked
-    # among all points, unused ones included; a picked unused point displaces the mesh vertices
-    # it covers as samples, and one stuck off the surface (in the metaball's flat region, where
-    # the projection cannot reach the surface) brings rows that are noise. Rigid completion (the
-    # default method) moves the used vertices by 0.071 on average instead of 0.080.
-    @unittest.expectedFailure
-    def test_unused_points_rigid_completion(self):
-        self.METHOD = vtkSurfaceTracker.RIGID_COMPLETION
-        self.test_unused_points()
 
     def test_non_manifold_edges(self):
         def case():
