@@ -110,9 +110,9 @@ def main(argv=None):
     parser.add_argument("--grid", type=int, default=48, help="grid points per axis (48)")
     parser.add_argument("--frames", type=int, default=60, help="frames per revolution (60)")
     parser.add_argument("--revolutions", type=float, default=0.5, help="time range (0.5)")
-    parser.add_argument("--velocity-method", default="Curvature invariance",
-                        help="Normal, Total velocity, Curvature invariance (the default) or "
-                        "Rigid completion")
+    parser.add_argument("--velocity-method", default="Rigid completion",
+                        help="Normal, Total velocity, Curvature invariance or Rigid completion "
+                        "(the default)")
     parser.add_argument("--fairing-iterations", type=int, default=10)
     parser.add_argument("--screenshots", type=int, default=4,
                         help="number of screenshots, evenly spread over the times (4)")
