@@ -1,6 +1,8 @@
 // Rigid completion: the rigid velocity fitted to the level-set and curvature rows of a
 // neighbourhood recovers the true motion where per-vertex rows cannot (a translating sphere),
-// and the completed velocity is exact for rigid motions of an asymmetric field.
+// and the invisible spin is damped away. Rigid motions of partly and fully determined clusters
+// through the whole filter (the three-ball rotation, the asymmetric screw, a lone orbiting ball)
+// are tested in Testing/Python/TestSurfaceTracker.py.
 #include "RigidCompletion.h"
 #include "Velocity.h"
 
