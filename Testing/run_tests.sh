@@ -5,4 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/setup.sh
 build="${BUILD_DIR:-build}"
-xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir "$build" --output-on-failure -j 2 "$@"
+# -noreset: Xvfb resets when its last client disconnects, and a test connecting during the reset
+# gets no display ("bad X server connection"); with ctest -j 2 and many short rendering tests
+# that race was seen once in a fresh-clone run.
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --test-dir "$build" --output-on-failure -j 2 "$@"

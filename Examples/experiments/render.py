@@ -14,7 +14,7 @@ import numpy as np
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401,E402
 import vtkmodules.vtkRenderingFreeType  # noqa: F401,E402  (text)
 
-XVFB_SCREEN = '-screen 0 1920x1200x24'
+XVFB_SCREEN = "-screen 0 1920x1200x24 -noreset"  # -noreset: no reset race between render processes
 
 
 def ensure_display():
