@@ -671,14 +671,6 @@ int vtkSurfaceTracker::RequestData(
   output->SetPoints(points);
 
   const TrackerArrays arrays = AddTrackerArrays(output->GetPointData(), n);
-  vtkDoubleArray* velocity = arrays.Velocity;
-  vtkDoubleArray* normalSpeed = arrays.NormalSpeed;
-  vtkDoubleArray* residual = arrays.Residual;
-  vtkDoubleArray* determinacy = arrays.Determinacy;
-  vtkDoubleArray* distance = arrays.SurfaceDistance;
-  vtkDoubleArray* fairing = arrays.FairingDisplacement;
-  vtkDoubleArray* displacement = arrays.Displacement;
-  vtkUnsignedCharArray* status = arrays.Status;
 
   const auto& V = in.Tracker.Velocity();
   const auto& S = in.Tracker.Status();
@@ -699,14 +691,14 @@ int vtkSurfaceTracker::RequestData(
         }
       }
       const Vec3 d = X[i].allFinite() ? Vec3(X[i] - in.InputPoints[i]) : Vec3::Zero();
-      velocity->SetTypedTuple(i, V[i].data());
-      displacement->SetTypedTuple(i, d.data());
-      normalSpeed->SetValue(i, nspeed);
-      distance->SetValue(i, dist);
-      residual->SetValue(i, in.Tracker.Residual()[i]);
-      determinacy->SetValue(i, in.Tracker.Determinacy()[i]);
-      fairing->SetValue(i, in.Tracker.FairingDisplacement()[i]);
-      status->SetValue(i, static_cast<unsigned char>(S[i]));
+      arrays.Velocity->SetTypedTuple(i, V[i].data());
+      arrays.Displacement->SetTypedTuple(i, d.data());
+      arrays.NormalSpeed->SetValue(i, nspeed);
+      arrays.SurfaceDistance->SetValue(i, dist);
+      arrays.Residual->SetValue(i, in.Tracker.Residual()[i]);
+      arrays.Determinacy->SetValue(i, in.Tracker.Determinacy()[i]);
+      arrays.FairingDisplacement->SetValue(i, in.Tracker.FairingDisplacement()[i]);
+      arrays.Status->SetValue(i, static_cast<unsigned char>(S[i]));
     }
   });
 

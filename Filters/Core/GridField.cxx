@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 namespace surftrack
 {
@@ -51,6 +52,24 @@ const DerivativeTable& DerivativeCoefficients()
     return t;
   }();
   return table;
+}
+
+// Calls f(std::integral_constant<int, N>{}) with N = order clamped to 0..3: a run-time
+// derivative order turned into the compile-time one the stencil code is instantiated for.
+template <typename F>
+decltype(auto) WithOrder(int order, F&& f)
+{
+  switch (std::clamp(order, 0, 3))
+  {
+    case 0:
+      return f(std::integral_constant<int, 0>{});
+    case 1:
+      return f(std::integral_constant<int, 1>{});
+    case 2:
+      return f(std::integral_constant<int, 2>{});
+    default:
+      return f(std::integral_constant<int, 3>{});
+  }
 }
 
 // The 1-D weights of orders 0..MaxOrder at u (LagrangeWeights() with a compile-time order, so
@@ -213,21 +232,7 @@ bool EvaluateOrder(const GridField& field, const Vec3& x, Jet& jet)
 void ContractUpTo(
   int order, const double* data, const std::array<int, 3>& dims, const PointStencil& s, Jet& jet)
 {
-  switch (order)
-  {
-    case 0:
-      Contract<0>(data, dims, s, jet);
-      break;
-    case 1:
-      Contract<1>(data, dims, s, jet);
-      break;
-    case 2:
-      Contract<2>(data, dims, s, jet);
-      break;
-    default:
-      Contract<3>(data, dims, s, jet);
-      break;
-  }
+  WithOrder(order, [&](auto o) { Contract<decltype(o)::value>(data, dims, s, jet); });
 }
 
 // Weights up to MaxOrder (the larger of the two orders: the weights of each lower order are the
@@ -266,21 +271,7 @@ int ThirdIndex(int i, int j, int k)
 
 void LagrangeWeights(double u, std::array<std::array<double, StencilSize>, 4>& w, int maxOrder)
 {
-  switch (std::clamp(maxOrder, 0, 3))
-  {
-    case 0:
-      WeightsUpTo<0>(u, w);
-      break;
-    case 1:
-      WeightsUpTo<1>(u, w);
-      break;
-    case 2:
-      WeightsUpTo<2>(u, w);
-      break;
-    default:
-      WeightsUpTo<3>(u, w);
-      break;
-  }
+  WithOrder(maxOrder, [&](auto o) { WeightsUpTo<decltype(o)::value>(u, w); });
 }
 
 GridField::GridField(const std::array<int, 3>& dims, const Vec3& origin, const Vec3& spacing,
@@ -334,17 +325,7 @@ bool GridField::Evaluate(const Vec3& x, int maxOrder, Jet& jet) const
   {
     return false;
   }
-  switch (std::clamp(maxOrder, 0, 3))
-  {
-    case 0:
-      return EvaluateOrder<0>(*this, x, jet);
-    case 1:
-      return EvaluateOrder<1>(*this, x, jet);
-    case 2:
-      return EvaluateOrder<2>(*this, x, jet);
-    default:
-      return EvaluateOrder<3>(*this, x, jet);
-  }
+  return WithOrder(maxOrder, [&](auto o) { return EvaluateOrder<decltype(o)::value>(*this, x, jet); });
 }
 
 bool GridField::EvaluatePair(const GridField& f0, const GridField& f1, const Vec3& x,
@@ -361,17 +342,9 @@ bool GridField::EvaluatePair(const GridField& f0, const GridField& f1, const Vec
   {
     return f0.Evaluate(x, maxOrder0, j0) && f1.Evaluate(x, maxOrder1, j1);
   }
-  switch (std::max(maxOrder0, maxOrder1))
-  {
-    case 0:
-      return EvaluatePairOrder<0>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
-    case 1:
-      return EvaluatePairOrder<1>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
-    case 2:
-      return EvaluatePairOrder<2>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
-    default:
-      return EvaluatePairOrder<3>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
-  }
+  return WithOrder(std::max(maxOrder0, maxOrder1), [&](auto o) {
+    return EvaluatePairOrder<decltype(o)::value>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
+  });
 }
 }
 

@@ -13,13 +13,17 @@ double MaxProjectionStep(const GridField& f)
   return 4.0 * f.MeanSpacing();
 }
 
-// A projection that ran out of iterations counts as on the surface only within a tenth of a cell
-// (first-order distance |f - iso| / |grad f|); otherwise there is no surface within reach, as
-// when the iso value is outside the field's range and Newton climbs to an extremum.
-bool NearLevelSet(const GridField& field, double iso, const Vec3& x)
+// True when a projection put x on the surface: converged, or out of iterations within a tenth of
+// a cell (first-order distance |f - iso| / |grad f|). Otherwise there is no surface within reach,
+// as when the iso value is outside the field's range and Newton climbs to an extremum.
+bool Reached(ProjectionResult r, const GridField& field, double iso, const Vec3& x)
 {
+  if (r == ProjectionResult::Converged)
+  {
+    return true;
+  }
   Jet jet;
-  if (!field.Evaluate(x, 1, jet))
+  if (r != ProjectionResult::NotConverged || !field.Evaluate(x, 1, jet))
   {
     return false;
   }
@@ -70,8 +74,7 @@ void MeshTracker::ProjectOntoSurface(const GridField& field, double iso,
       {
         this->Stat[i] = VertexStatus::OutsideGrid;
       }
-      else if (r == ProjectionResult::OutsideGrid || r == ProjectionResult::Degenerate ||
-        (r == ProjectionResult::NotConverged && !NearLevelSet(field, iso, x)))
+      else if (!Reached(r, field, iso, x))
       {
         this->Stat[i] = VertexStatus::Degenerate;
       }
@@ -145,8 +148,6 @@ void MeshTracker::Velocities(const GridField& f0, const GridField& f1, double dt
   VelocityOptions velocity = options.velocity;
   velocity.lengthScale = this->Length;
   const bool complete = velocity.method == VelocityMethod::RigidCompletion;
-  VelocityOptions normalOnly = velocity;
-  normalOnly.method = VelocityMethod::Normal;
   results.assign(P.size(), VelocityResult());
   std::vector<FieldSample> samples(complete ? P.size() : 0);
   std::vector<RowBlock> rows(complete ? P.size() : 0);
@@ -171,7 +172,7 @@ void MeshTracker::Velocities(const GridField& f0, const GridField& f1, double dt
       // Rigid completion needs every vertex's rows before any vertex is solved; a vertex whose
       // gradient the solve rejects contributes no rows.
       samples[i] = s;
-      if (SolveVelocity(s, normalOnly).valid)
+      if (UsableSample(s, velocity.lengthScale))
       {
         Eigen::Matrix<double, 6, 3> A;
         Eigen::Matrix<double, 6, 1> b;
@@ -235,8 +236,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
       Vec3 x = this->X[i];
       const ProjectionResult pr = ProjectOntoLevelSet(f0, iso, x,
         options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
-      if (pr == ProjectionResult::Converged ||
-        (pr == ProjectionResult::NotConverged && NearLevelSet(f0, iso, x)))
+      if (Reached(pr, f0, iso, x))
       {
         this->X[i] = x;
       }
@@ -286,8 +286,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
         this->Stat[i] = VertexStatus::OutsideGrid;
         continue;
       }
-      if (pr == ProjectionResult::Degenerate ||
-        (pr == ProjectionResult::NotConverged && !NearLevelSet(f1, iso, x1)))
+      if (!Reached(pr, f1, iso, x1))
       {
         this->Stat[i] = VertexStatus::Degenerate;
         continue;

@@ -99,20 +99,25 @@ void SolveDamped(const Eigen::Matrix<double, 6, 3>& A, const Eigen::Matrix<doubl
   r.valid = r.v.allFinite();
 }
 
+bool UsableSample(const FieldSample& s, double lengthScale)
+{
+  // The gradient must stand out of the round-off of the field's own scale (a constant field's
+  // stencils give |g| ~ 1e-16 |f| / l, which is no direction).
+  const double gg = s.jet.g.squaredNorm();
+  const double l = lengthScale;
+  const double fieldScale = std::abs(s.jet.f) + s.jet.H.cwiseAbs().maxCoeff() * l * l;
+  return AllFinite(s) && gg > 0.0 && std::isfinite(gg) && std::sqrt(gg) * l > 1e-9 * fieldScale;
+}
+
 VelocityResult SolveVelocity(
   const FieldSample& s, const VelocityOptions& o, const Vec3& prior, double trust)
 {
   VelocityResult r;
-  const double gg = s.jet.g.squaredNorm();
-  // The gradient must stand out of the round-off of the field's own scale (a constant field's
-  // stencils give |g| ~ 1e-16 |f| / l, which is no direction).
-  const double l = o.lengthScale;
-  const double fieldScale = std::abs(s.jet.f) + s.jet.H.cwiseAbs().maxCoeff() * l * l;
-  if (!AllFinite(s) || !(gg > 0.0) || !std::isfinite(gg) ||
-    !(std::sqrt(gg) * l > 1e-9 * fieldScale))
+  if (!UsableSample(s, o.lengthScale))
   {
     return r;
   }
+  const double gg = s.jet.g.squaredNorm();
   if (o.method == VelocityMethod::Normal)
   {
     // Paper Eq. 4: the minimum-norm solution of the level-set row alone.

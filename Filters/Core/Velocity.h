@@ -75,6 +75,11 @@ struct VelocityResult
 int VelocityRows(const FieldSample& sample, const VelocityOptions& options,
   Eigen::Matrix<double, 6, 3>& A, Eigen::Matrix<double, 6, 1>& b);
 
+/// True when a sample can be solved: finite values and a gradient that stands out of the
+/// round-off of the field's own scale (lengthScale as in VelocityOptions). SolveVelocity returns
+/// an invalid result for any other sample.
+bool UsableSample(const FieldSample& sample, double lengthScale);
+
 /// Solve for the velocity at a sample. For RigidCompletion, prior is the velocity taken where
 /// the rows say nothing (the fitted rigid velocity); the other methods use 0 there.
 /// trust in (0, 1] scales the rows against the prior (RigidCompletion only).

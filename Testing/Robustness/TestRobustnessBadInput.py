@@ -223,9 +223,8 @@ class FieldInputTest(Case):
             return summary(out, msg, empty_ok=True)
         self.run_case(case)
 
-    # BUG (vtkSurfaceTracker.cxx, FrameField): the array's tuple count is never compared with
-    # the grid's point count; GridField's constructor throws std::invalid_argument, which nothing
-    # catches: std::terminate (SIGABRT). Same for any point array of the wrong length.
+    # Bug 2 of docs/ROBUSTNESS.md, fixed: an array whose tuple count is not the grid's point
+    # count made GridField throw, uncaught (SIGABRT); now an error.
     def test_cell_scalars(self):
         def case():
             def edit(img, t):
@@ -722,21 +721,14 @@ class MeshTest(Case):
     def test_constant_field(self):
         self.run_case(self.constant_field(0.0))
 
-    # BUG (GridField.cxx, ProjectOntoLevelSet; MeshTracker.cxx, ProjectOntoSurface): on a field
-    # equal to the iso value everywhere, f - iso and the gradient are both round-off, the new
-    # round-off test |f - iso| > 1e6 maxStep |g| does not fire, Newton walks in a round-off
-    # direction until it would leave the grid, and every vertex (all well inside the grid) gets
-    # Status 1 OUTSIDE_GRID, stopped for good, instead of 2.
+    # Bug 4 of docs/ROBUSTNESS.md, fixed: on a field equal to the iso value everywhere, Newton
+    # walked in a round-off direction out of the grid and every vertex got Status 1.
     def test_constant_field_equal_to_the_iso_value(self):
         self.run_case(self.constant_field(0.25))
 
-    # BUG (MeshTracker.cxx, Step/Velocities): where the stencil just reaches the ball's support
-    # the gradient is tiny but not round-off, the level-set row gives a huge velocity, and the
-    # step is not bounded: the midpoint xh (or x1) lands outside the grid and the vertex, well
-    # inside the grid, is flagged OUTSIDE_GRID (stopped for good) instead of DEGENERATE, or it
-    # jumps. At 25ab1f8, t = 0.2, methods 0 and 1: 2 and 5 of 226 vertices Status 1, and one
-    # vertex jumps 0.42 (6.5 grid cells) in one step, reported Status 3 (or 0); methods 2 and 3:
-    # all Status 2 (before 25ab1f8: 63-75 of 226 Status 1 with every method).
+    # Bug 5 of docs/ROBUSTNESS.md, fixed: at the edge of the ball's support the gradient is tiny
+    # but not round-off; the huge velocity flagged vertices inside the grid OUTSIDE_GRID or
+    # made one jump 6.5 cells in a step.
     def test_mesh_in_the_constant_region_of_a_metaball(self):
         def case():
             mesh = sphere_mesh((0.75, 0.75, 0.6), 0.1)
@@ -799,10 +791,8 @@ class MeshTest(Case):
             return s
         self.run_case(case)
 
-    # BUG (vtkSurfaceTracker.cxx, TriangleMesh; Fairing.cxx, BuildRings): point ids of the
-    # triangles are not checked; an id >= #points or < 0 reads points[] out of bounds and
-    # writes rings.offsets[id + 1] out of bounds (heap corruption; no message). The C++
-    # driver TestRobustnessBadInputCxx shows it under AddressSanitizer.
+    # Bug 3 of docs/ROBUSTNESS.md, fixed: point ids out of range were not checked (out-of-bounds
+    # reads and writes in BuildRings); such triangles are now dropped with a warning.
     def test_cell_ids_out_of_range(self):
         # An invalid polydata: a triangle refers to point ids that do not exist.
         def case():
@@ -907,9 +897,8 @@ class ParameterTest(Case):
             return dict(s, by_parameter=results)
         self.run_case(case)
 
-    # BUG (vtkSurfaceTracker.cxx, RequestData): a non-finite IsoValue is accepted silently; with
-    # a given mesh every vertex is DEGENERATE and SurfaceDistance = (f - iso)/|g| is NaN or
-    # +-Inf in the output.
+    # Bug 6 of docs/ROBUSTNESS.md, fixed: a non-finite IsoValue was accepted silently (NaN/Inf
+    # SurfaceDistance); now an error.
     def test_non_finite_iso_value(self):
         def case():
             mesh = sphere_mesh(resolution=10)
@@ -940,10 +929,8 @@ class ParameterTest(Case):
             return dict(s, by_iso=results)
         self.run_case(case)
 
-    # BUG (MeshTracker.cxx, ProjectOntoSurface): with IsoValue above the field's maximum there
-    # is no surface, yet no message: Newton stops NotConverged near the maximum (every vertex
-    # of the sphere collapses to r = 0.084 about the ball centre, |SurfaceDistance| 8.7) and
-    # NotConverged counts as success, so the vertices are Status 0, then 3, as if tracked.
+    # Bug 7 of docs/ROBUSTNESS.md, fixed: with IsoValue above the field's maximum, vertices
+    # collapsed near the maximum and were reported tracked, with no message.
     def test_iso_value_above_the_field_maximum(self):
         def case():
             mesh = sphere_mesh()
@@ -958,12 +945,9 @@ class ParameterTest(Case):
             return s
         self.run_case(case)
 
-    # BUG (MeshTracker.cxx, Step and Velocities; same root as the constant-region case): with
-    # CompletionThreshold 0 (allowed by its clamp) the rigid-completion solve is undamped, the
-    # noise directions of the rows give huge velocities, the midpoints land outside the grid and
-    # 130-180 of the 226 vertices of a sphere well inside the grid are flagged OUTSIDE_GRID
-    # (stopped for good) after one or two steps of a plain translation. NeighbourhoodRadius 1e3
-    # does the same to 159 of 226.
+    # Bug 5 of docs/ROBUSTNESS.md (the constant-region case's root), fixed: the undamped
+    # solve (CompletionThreshold 0, NeighbourhoodRadius 1e3) flagged vertices inside the grid
+    # OUTSIDE_GRID.
     def test_wild_velocity_is_not_outside_the_grid(self):
         def case():
             mesh = sphere_mesh()
