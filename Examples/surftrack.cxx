@@ -297,8 +297,8 @@ std::vector<Frame> ReadCollection(const fs::path& pvd)
     double time = static_cast<double>(frames.size());
     if (dataset->GetAttribute("timestep") && !dataset->GetScalarAttribute("timestep", time))
     {
-      throw std::runtime_error(Quoted(pvd) + ": bad timestep '" +
-        dataset->GetAttribute("timestep") + "' of " + file);
+      throw std::runtime_error(
+        Quoted(pvd) + ": bad timestep '" + dataset->GetAttribute("timestep") + "' of " + file);
     }
     const fs::path path(file);
     frames.push_back({ time, path.is_absolute() ? path : pvd.parent_path() / path });
@@ -307,14 +307,14 @@ std::vector<Frame> ReadCollection(const fs::path& pvd)
   {
     throw std::runtime_error(Quoted(pvd) + " lists no datasets");
   }
-  std::stable_sort(frames.begin(), frames.end(),
-    [](const Frame& a, const Frame& b) { return a.Time < b.Time; });
+  std::stable_sort(
+    frames.begin(), frames.end(), [](const Frame& a, const Frame& b) { return a.Time < b.Time; });
   for (std::size_t k = 0; k < frames.size(); ++k)
   {
     if (k > 0 && frames[k].Time - frames[k - 1].Time <= TimeSlack(frames[k].Time))
     {
-      throw std::runtime_error(Quoted(pvd) + " has two datasets at time " +
-        Number(frames[k].Time) + " (multi-part collections are not supported)");
+      throw std::runtime_error(Quoted(pvd) + " has two datasets at time " + Number(frames[k].Time) +
+        " (multi-part collections are not supported)");
     }
     if (!fs::is_regular_file(frames[k].File, ec))
     {
@@ -512,7 +512,8 @@ int MethodFromName(const std::string& option, const std::string& name)
   if (method < 0)
   {
     throw UsageError("unknown " + option + " '" + name + "' (one of: " +
-      KnownNames(vtkSurfaceTracker::GetVelocityMethodName, vtkSurfaceTracker::RIGID_COMPLETION + 1) +
+      KnownNames(
+        vtkSurfaceTracker::GetVelocityMethodName, vtkSurfaceTracker::RIGID_COMPLETION + 1) +
       ")");
   }
   return method;
@@ -538,7 +539,7 @@ struct Options
   int Scene = -1;   // --scene: a vtkPaperSceneSource::SceneType; -1: read Series
   double Revolutions = 0;
   int FramesPerRevolution = 0;
-  int Grid = 64; // scene field: Grid^3 samples
+  int Grid = 64;         // scene field: Grid^3 samples
   std::string ArrayName; // empty: the active scalars
 
   std::vector<int> Methods; // vtkSurfaceTracker::VelocityMethods, run in turn
@@ -660,8 +661,8 @@ void PrintUsage(std::ostream& os)
         "Exit status: 0 success, 1 runtime failure, 2 bad usage.\n";
 }
 
-double ParseDouble(const std::string& option, const std::string& text, double lo = -HUGE_VAL,
-  double hi = HUGE_VAL)
+double ParseDouble(
+  const std::string& option, const std::string& text, double lo = -HUGE_VAL, double hi = HUGE_VAL)
 {
   char* end = nullptr;
   const double v = std::strtod(text.c_str(), &end);
@@ -1086,9 +1087,9 @@ private:
 struct Inputs
 {
   vtkSmartPointer<vtkAlgorithm> Field;
-  vtkSmartPointer<vtkPolyData> Surface;      // null: contour the first frame
+  vtkSmartPointer<vtkPolyData> Surface;       // null: contour the first frame
   vtkSmartPointer<vtkPaperSceneSource> Scene; // scene mode only: the exact motion
-  std::vector<fs::path> Files;               // every input file, never to be overwritten
+  std::vector<fs::path> Files;                // every input file, never to be overwritten
 };
 
 Inputs MakeInputs(const Options& o)

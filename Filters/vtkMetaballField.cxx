@@ -104,8 +104,7 @@ std::vector<Particle> GatherParticles(vtkPointSet* input, double defaultRadius,
   }
   const std::vector<double> xyz = ToDoubles(input->GetPoints()->GetData());
   const std::vector<double> radii = radiusArray ? ToDoubles(radiusArray) : std::vector<double>();
-  const std::vector<double> weights =
-    weightArray ? ToDoubles(weightArray) : std::vector<double>();
+  const std::vector<double> weights = weightArray ? ToDoubles(weightArray) : std::vector<double>();
 
   for (vtkIdType id = 0; id < n; ++id)
   {
@@ -113,8 +112,7 @@ std::vector<Particle> GatherParticles(vtkPointSet* input, double defaultRadius,
     std::copy(&xyz[3 * id], &xyz[3 * id] + 3, p.Center);
     const double sigma = radiusArray ? radii[id] : defaultRadius;
     p.Weight = weightArray ? weights[id] : defaultWeight;
-    if (!std::isfinite(p.Center[0]) || !std::isfinite(p.Center[1]) ||
-      !std::isfinite(p.Center[2]))
+    if (!std::isfinite(p.Center[0]) || !std::isfinite(p.Center[1]) || !std::isfinite(p.Center[2]))
     {
       ++skipped.BadPosition;
       continue;
@@ -269,8 +267,8 @@ int vtkMetaballField::RequestInformation(
     vtkErrorMacro("Invalid ModelBounds: each min must be finite and less than its max.");
     return 0;
   }
-  const int wholeExtent[6] = { 0, this->SampleDimensions[0] - 1, 0,
-    this->SampleDimensions[1] - 1, 0, this->SampleDimensions[2] - 1 };
+  const int wholeExtent[6] = { 0, this->SampleDimensions[0] - 1, 0, this->SampleDimensions[1] - 1,
+    0, this->SampleDimensions[2] - 1 };
   // TIME_STEPS and TIME_RANGE were already copied from the input by the executive.
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent, 6);
@@ -387,9 +385,9 @@ int vtkMetaballField::RequestData(
 void vtkMetaballField::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "ModelBounds: (" << this->ModelBounds[0] << ", " << this->ModelBounds[1]
-     << ", " << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", "
-     << this->ModelBounds[4] << ", " << this->ModelBounds[5] << ")\n";
+  os << indent << "ModelBounds: (" << this->ModelBounds[0] << ", " << this->ModelBounds[1] << ", "
+     << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", " << this->ModelBounds[4] << ", "
+     << this->ModelBounds[5] << ")\n";
   os << indent << "SampleDimensions: (" << this->SampleDimensions[0] << ", "
      << this->SampleDimensions[1] << ", " << this->SampleDimensions[2] << ")\n";
   os << indent << "Threshold: " << this->Threshold << "\n";

@@ -19,8 +19,8 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkTrivialProducer.h"
 #include "vtkTriangleFilter.h"
+#include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "MeshTracker.h"
@@ -94,8 +94,8 @@ struct vtkSurfaceTracker::Internals
   bool Continuing = false;
   vtkMTimeType CacheKey = 0;
 
-  GridField Frame;               // the field at CachedIndex
-  surftrack::MeshTracker Tracker; // the mesh at CachedIndex
+  GridField Frame;                        // the field at CachedIndex
+  surftrack::MeshTracker Tracker;         // the mesh at CachedIndex
   vtkSmartPointer<vtkPolyData> Structure; // initial mesh: cells and input arrays
   std::vector<Vec3> InputPoints;          // positions as given, for Displacement
   double TrackedTime = 0.0;
@@ -188,8 +188,8 @@ int vtkSurfaceTracker::RequestInformation(
     }
   }
   const std::vector<double> steps(in.TimeSteps.begin() + in.StartIndex, in.TimeSteps.end());
-  outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(),
-    static_cast<int>(steps.size()));
+  outInfo->Set(
+    vtkStreamingDemandDrivenPipeline::TIME_STEPS(), steps.data(), static_cast<int>(steps.size()));
   const double range[2] = { steps.front(), steps.back() };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
   return 1;
@@ -259,8 +259,8 @@ int vtkSurfaceTracker::RequestUpdateExtent(
 namespace
 {
 // The field of one frame, or an empty field with an error message.
-GridField FrameField(vtkImageData* image, vtkDataArray* scalars, std::string& error,
-  vtkIdType& nonFinite)
+GridField FrameField(
+  vtkImageData* image, vtkDataArray* scalars, std::string& error, vtkIdType& nonFinite)
 {
   nonFinite = 0;
   if (!image || !scalars)
@@ -316,8 +316,8 @@ GridField FrameField(vtkImageData* image, vtkDataArray* scalars, std::string& er
     error = "the field grid needs positive spacing";
     return {};
   }
-  return GridField({ dims[0], dims[1], dims[2] }, o, Vec3(spacing[0], spacing[1], spacing[2]),
-    std::move(values));
+  return GridField(
+    { dims[0], dims[1], dims[2] }, o, Vec3(spacing[0], spacing[1], spacing[2]), std::move(values));
 }
 
 // Triangles of a polydata (after triangulation); false with a message if there are none.
@@ -456,7 +456,8 @@ int vtkSurfaceTracker::RequestData(
   Internals& in = *this->Internal;
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkImageData* image = vtkImageData::GetData(inputVector[0], 0);
-  vtkPolyData* surface = this->GetNumberOfInputConnections(1) ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
+  vtkPolyData* surface =
+    this->GetNumberOfInputConnections(1) ? vtkPolyData::GetData(inputVector[1], 0) : nullptr;
 
   auto finish = [&]() {
     in.Continuing = false;
@@ -485,7 +486,8 @@ int vtkSurfaceTracker::RequestData(
   }
   if (nonFinite > 0)
   {
-    vtkWarningMacro(<< nonFinite << " non-finite field values at time " << in.TimeOf(in.RequestedIndex)
+    vtkWarningMacro(<< nonFinite << " non-finite field values at time "
+                    << in.TimeOf(in.RequestedIndex)
                     << "; vertices whose stencil touches them stop (Status DEGENERATE)");
   }
 
@@ -516,9 +518,10 @@ int vtkSurfaceTracker::RequestData(
         EmptyOutput(output, surface);
         return 1;
       }
-      const bool polygons = surface->GetNumberOfPolys() > 0 && surface->GetPolys()->IsHomogeneous() != 3;
-      const bool onlyTriangles = surface->GetNumberOfVerts() == 0 && surface->GetNumberOfLines() == 0 &&
-        surface->GetNumberOfStrips() == 0 && !polygons;
+      const bool polygons =
+        surface->GetNumberOfPolys() > 0 && surface->GetPolys()->IsHomogeneous() != 3;
+      const bool onlyTriangles = surface->GetNumberOfVerts() == 0 &&
+        surface->GetNumberOfLines() == 0 && surface->GetNumberOfStrips() == 0 && !polygons;
       if (onlyTriangles)
       {
         mesh = surface;
@@ -547,7 +550,8 @@ int vtkSurfaceTracker::RequestData(
       copy->ShallowCopy(image);
       vtkNew<vtkFlyingEdges3D> contour;
       contour->SetInputData(copy);
-      contour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, scalars->GetName());
+      contour->SetInputArrayToProcess(
+        0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, scalars->GetName());
       contour->SetValue(0, this->IsoValue);
       contour->ComputeNormalsOff();
       contour->ComputeGradientsOff();
@@ -566,8 +570,9 @@ int vtkSurfaceTracker::RequestData(
     const bool hasTriangles = TriangleMesh(mesh, points, triangles, dropped);
     if (dropped > 0)
     {
-      vtkWarningMacro(<< dropped << " triangles of the surface input refer to points that do not "
-                                    "exist: they are ignored");
+      vtkWarningMacro(<< dropped
+                      << " triangles of the surface input refer to points that do not "
+                         "exist: they are ignored");
     }
     if (!hasTriangles)
     {
@@ -583,12 +588,13 @@ int vtkSurfaceTracker::RequestData(
     in.Structure->GetPointData()->PassData(mesh->GetPointData());
     in.Structure->GetCellData()->PassData(mesh->GetCellData());
     in.InputPoints = points;
-    const auto nonFinitePoints = std::count_if(
-      points.begin(), points.end(), [](const Vec3& x) { return !x.allFinite(); });
+    const auto nonFinitePoints =
+      std::count_if(points.begin(), points.end(), [](const Vec3& x) { return !x.allFinite(); });
     if (nonFinitePoints > 0)
     {
-      vtkWarningMacro(<< nonFinitePoints << " points of the surface input have non-finite "
-                                           "coordinates: they stay as given (Status DEGENERATE)");
+      vtkWarningMacro(<< nonFinitePoints
+                      << " points of the surface input have non-finite "
+                         "coordinates: they stay as given (Status DEGENERATE)");
     }
     if (surface)
     {
@@ -596,8 +602,8 @@ int vtkSurfaceTracker::RequestData(
       scalars->GetFiniteRange(range, 0);
       if (!(this->IsoValue >= range[0] && this->IsoValue <= range[1]))
       {
-        vtkWarningMacro(<< "the iso value " << this->IsoValue << " is outside the range [" << range[0]
-                        << ", " << range[1] << "] of the field at time "
+        vtkWarningMacro(<< "the iso value " << this->IsoValue << " is outside the range ["
+                        << range[0] << ", " << range[1] << "] of the field at time "
                         << in.TimeOf(in.RequestedIndex)
                         << ": there is no surface to track; vertices that cannot reach one stay "
                            "as given (Status DEGENERATE)");
@@ -633,7 +639,8 @@ int vtkSurfaceTracker::RequestData(
     else if (!(dt > 0.0))
     {
       vtkErrorMacro(<< "time steps must increase (" << in.TimeOf(this->CachedIndex) << " then "
-                    << in.TimeOf(in.RequestedIndex) << "): tracking stops at time " << in.TrackedTime);
+                    << in.TimeOf(in.RequestedIndex) << "): tracking stops at time "
+                    << in.TrackedTime);
       in.Stopped = true;
     }
     else
@@ -706,10 +713,12 @@ int vtkSurfaceTracker::RequestData(
   tracked->SetName("TrackedTime");
   tracked->InsertNextValue(in.TrackedTime);
   output->GetFieldData()->AddArray(tracked);
-  if (outputVector->GetInformationObject(0)->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  if (outputVector->GetInformationObject(0)->Has(
+        vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
-      outputVector->GetInformationObject(0)->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+      outputVector->GetInformationObject(0)->Get(
+        vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
   }
   return 1;
 }

@@ -65,8 +65,8 @@ public:
 
   enum VelocityMethods
   {
-    NORMAL_VELOCITY = 0,     ///< v = -f_t grad f/|grad f|^2 (paper Eq. 4): no tangential part
-    TOTAL_VELOCITY = 1,      ///< level set + unit-normal invariance [Stam and Schmidt 2011]
+    NORMAL_VELOCITY = 0,      ///< v = -f_t grad f/|grad f|^2 (paper Eq. 4): no tangential part
+    TOTAL_VELOCITY = 1,       ///< level set + unit-normal invariance [Stam and Schmidt 2011]
     CURVATURE_INVARIANCE = 2, ///< all six rows, weighted (paper Eq. 11)
     RIGID_COMPLETION = 3      ///< level set + curvature rows; where they say nothing, the rigid
                               ///< motion that best fits the rows of a neighbourhood
@@ -160,11 +160,11 @@ public:
   /// Row weights of the least-squares system. Every row is first scaled to velocity units (the
   /// level-set row by 1/|grad f|, the total-velocity rows by l/|grad f|, the H row by l^2, the K
   /// row by l^3, with l the median radius of curvature of the initial surface, GetLengthScale()),
-  /// so weights compare like with like: TotalVelocityWeight = CurvatureWeight = LevelSetWeight = 1 is the paper's equal weighting of
-  /// Eq. 11. Defaults: LevelSetWeight 1, TotalVelocityWeight 0.1 (the total-velocity rows assume
-  /// translation and are wrong under rotation, so they act as a weak prior where the curvature
-  /// rows say nothing), CurvatureWeight 1. TOTAL_VELOCITY uses its rows at weight 1. Negative
-  /// values are clamped to 0.
+  /// so weights compare like with like: TotalVelocityWeight = CurvatureWeight = LevelSetWeight = 1
+  /// is the paper's equal weighting of Eq. 11. Defaults: LevelSetWeight 1, TotalVelocityWeight 0.1
+  /// (the total-velocity rows assume translation and are wrong under rotation, so they act as a
+  /// weak prior where the curvature rows say nothing), CurvatureWeight 1. TOTAL_VELOCITY uses its
+  /// rows at weight 1. Negative values are clamped to 0.
   vtkSetClampMacro(LevelSetWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(LevelSetWeight, double);
   vtkSetClampMacro(TotalVelocityWeight, double, 0.0, VTK_DOUBLE_MAX);

@@ -63,8 +63,8 @@ public:
 protected:
   FrameServer() { this->SetNumberOfInputPorts(0); }
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**,
-    vtkInformationVector* out) override
+  int RequestInformation(
+    vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
   {
     vtkInformation* info = out->GetInformationObject(0);
     const GridField& f = this->Source->fields.front();
@@ -179,8 +179,8 @@ MeshTracker StartTracker(const GridField& frame0, const std::vector<Vec3>& point
   if (rigid)
   {
     vtkNew<vtkSurfaceTracker> filter;
-    tracker.SetNeighbourhoods(surftrack::MaterialNeighbourhoods(tracker.Points(),
-      filter->GetNeighbourhoodRadius() * tracker.LengthScale()));
+    tracker.SetNeighbourhoods(surftrack::MaterialNeighbourhoods(
+      tracker.Points(), filter->GetNeighbourhoodRadius() * tracker.LengthScale()));
   }
   return tracker;
 }
@@ -269,8 +269,8 @@ PhaseTimes SplitPhases(const MeshTracker& state, const Frames& frames, int step,
           }
         }
       });
-      surftrack::FitRigidVelocities(P, rows, state.GetNeighbourhoods(), options.rigidDamping,
-        fitted, trust, SMPFor);
+      surftrack::FitRigidVelocities(
+        P, rows, state.GetNeighbourhoods(), options.rigidDamping, fitted, trust, SMPFor);
     }
     SMPFor(n, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
@@ -315,8 +315,8 @@ PhaseTimes SplitPhases(const MeshTracker& state, const Frames& frames, int step,
           continue;
         }
         Vec3 x = X[i] + dt * rh[i].v;
-        const surftrack::ProjectionResult pr = surftrack::ProjectOntoLevelSet(f1, 0.0, x,
-          options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
+        const surftrack::ProjectionResult pr = surftrack::ProjectOntoLevelSet(
+          f1, 0.0, x, options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
         if (pr == surftrack::ProjectionResult::Converged ||
           pr == surftrack::ProjectionResult::NotConverged)
         {
@@ -369,8 +369,8 @@ std::vector<double> TimeFlyingEdges(const Frames& frames, int first, int last)
   return ms;
 }
 
-FilterRun TrackWithFilter(const Frames& frames, VelocityMethod method, int fairingIterations,
-  int warmup, int steps)
+FilterRun TrackWithFilter(
+  const Frames& frames, VelocityMethod method, int fairingIterations, int warmup, int steps)
 {
   FilterRun run;
   vtkNew<FrameServer> server;
@@ -399,8 +399,8 @@ FilterRun TrackWithFilter(const Frames& frames, VelocityMethod method, int fairi
   return run;
 }
 
-double TimeEvaluateLoop(const GridField& field, const std::vector<Vec3>& points, int repeat,
-  int repetitions)
+double TimeEvaluateLoop(
+  const GridField& field, const std::vector<Vec3>& points, int repeat, int repetitions)
 {
   const size_t n = points.size() * repeat;
   std::vector<double> out(n);

@@ -216,14 +216,14 @@ vtkSmartPointer<vtkImageData> WrapAsImage(const GridField& field)
   vtkNew<vtkDoubleArray> values;
   values->SetName("Metaball");
   // save = 1: VTK reads the field's own samples and never frees them (nothing writes to them).
-  values->SetArray(const_cast<double*>(field.Values().data()),
-    static_cast<vtkIdType>(field.Values().size()), 1);
+  values->SetArray(
+    const_cast<double*>(field.Values().data()), static_cast<vtkIdType>(field.Values().size()), 1);
   image->GetPointData()->SetScalars(values);
   return image;
 }
 
-void ContourMesh(const GridField& field, std::vector<Vec3>& points,
-  std::vector<std::array<int, 3>>& triangles)
+void ContourMesh(
+  const GridField& field, std::vector<Vec3>& points, std::vector<std::array<int, 3>>& triangles)
 {
   vtkNew<vtkFlyingEdges3D> contour;
   contour->SetInputData(WrapAsImage(field));

@@ -92,10 +92,10 @@ private:
   vtkNew<vtkTextActor> Text;
   vtkNew<vtkRenderer> Renderer;
 
-  std::vector<double> Times;             // the tracker's time steps
-  vtkSmartPointer<vtkPoints> Material;   // first frame's tracked points (Times[0] = 0)
-  int Step = 0;                          // index into Times of the mesh shown
-  double MeanError = 0;                  // % of the ball radius
+  std::vector<double> Times;           // the tracker's time steps
+  vtkSmartPointer<vtkPoints> Material; // first frame's tracked points (Times[0] = 0)
+  int Step = 0;                        // index into Times of the mesh shown
+  double MeanError = 0;                // % of the ball radius
   bool ColourByChecker = false;
   std::string Note;
 };

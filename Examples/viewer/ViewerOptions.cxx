@@ -10,8 +10,8 @@ namespace
 // Scene and method names come from the module (vtkPaperSceneSource::GetSceneName,
 // vtkSurfaceTracker::GetVelocityMethodName), so the CLI, the viewer and Python agree.
 template <typename NameOf, typename FromName>
-int ValueOf(NameOf nameOf, FromName fromName, int count, const std::string& option,
-  const std::string& name)
+int ValueOf(
+  NameOf nameOf, FromName fromName, int count, const std::string& option, const std::string& name)
 {
   const int value = fromName(name.c_str());
   if (value >= 0)
@@ -50,8 +50,8 @@ int ParseInt(const std::string& option, const std::string& text, int lo, int hi)
   }
   if (v < lo || v > hi)
   {
-    throw UsageError(option + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-      "], not " + text);
+    throw UsageError(
+      option + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not " + text);
   }
   return static_cast<int>(v);
 }
@@ -114,8 +114,8 @@ void PrintViewerUsage(std::ostream& os)
         "  --scene NAME               rotation, translation, orbit, fused or screw (default "
      << SceneName(d.Scene) << ")\n"
      << "  --grid N                   field sampled on N^3 points (default " << d.Grid << ")\n"
-     << "  --frames-per-revolution N  time steps per revolution (default "
-     << d.FramesPerRevolution << ")\n"
+     << "  --frames-per-revolution N  time steps per revolution (default " << d.FramesPerRevolution
+     << ")\n"
      << "  --revolutions R            length of the series, in revolutions (default "
      << d.Revolutions << ")\n"
      << "  --method NAME              normal, total, curvature or rigid (default "

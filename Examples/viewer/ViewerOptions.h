@@ -25,8 +25,8 @@ struct ViewerOptions
   int FramesPerRevolution = 120; ///< scene time steps per revolution (per unit time)
   double Revolutions = 3;        ///< length of the series, in revolutions
   int Method = vtkSurfaceTracker::RIGID_COMPLETION;
-  bool Checker = false;          ///< colour by the painted checker instead of Determinacy
-  int Width = 960;               ///< window size in screen coordinates
+  bool Checker = false; ///< colour by the painted checker instead of Determinacy
+  int Width = 960;      ///< window size in screen coordinates
   int Height = 720;
   int Frames = -1;        ///< headless: time steps to run before the screenshot; -1 = interactive
   std::string Screenshot; ///< headless: PNG written after the last step (empty: none)

@@ -77,7 +77,8 @@ void Curvatures(const Vec3& g, const Mat3& hessian, CurvatureFormula formula, do
 
 CurvatureJet CurvatureDerivatives(const FieldSample& s, CurvatureFormula formula)
 {
-  // Seed: d g_i / d x_j = Hf_ij, d g_i / dt = g_t,i; d Hf_ij / d x_k = f_ijk, d Hf_ij / dt = Hf_t,ij.
+  // Seed: d g_i / d x_j = Hf_ij, d g_i / dt = g_t,i; d Hf_ij / d x_k = f_ijk, d Hf_ij / dt =
+  // Hf_t,ij.
   V3<Dual> g;
   M3<Dual> h;
   for (int i = 0; i < 3; ++i)

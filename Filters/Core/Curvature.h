@@ -40,12 +40,12 @@ struct FieldSample
 /// Curvatures of the level set through the sample point, with gradients and time derivatives.
 struct CurvatureJet
 {
-  double K = 0.0;              ///< Gaussian curvature, 1/L^2
-  double H = 0.0;              ///< mean curvature, 1/L (sign: see file comment)
-  Vec3 gradK = Vec3::Zero();   ///< 1/L^3
-  Vec3 gradH = Vec3::Zero();   ///< 1/L^2
-  double Kt = 0.0;             ///< 1/(L^2 T)
-  double Ht = 0.0;             ///< 1/(L T)
+  double K = 0.0;            ///< Gaussian curvature, 1/L^2
+  double H = 0.0;            ///< mean curvature, 1/L (sign: see file comment)
+  Vec3 gradK = Vec3::Zero(); ///< 1/L^3
+  Vec3 gradH = Vec3::Zero(); ///< 1/L^2
+  double Kt = 0.0;           ///< 1/(L^2 T)
+  double Ht = 0.0;           ///< 1/(L T)
 };
 
 /// K and H from the gradient and Hessian only (no derivatives). Non-finite when g = 0.

@@ -5,7 +5,8 @@
 
 namespace surftrack
 {
-MeshRings BuildRings(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles)
+MeshRings BuildRings(
+  const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles)
 {
   const int nv = static_cast<int>(points.size());
   std::vector<std::pair<int, int>> directed;
@@ -89,8 +90,8 @@ void FairMesh(const GridField& field, double iso, const MeshRings& rings,
           continue;
         }
         Vec3 z = x + strength[i] * (y / count - x);
-        const ProjectionResult pr = ProjectOntoLevelSet(field, iso, z,
-          options.projectionIterations, options.projectionTolerance, options.maxProjectionStep);
+        const ProjectionResult pr = ProjectOntoLevelSet(field, iso, z, options.projectionIterations,
+          options.projectionTolerance, options.maxProjectionStep);
         if ((pr == ProjectionResult::Converged || pr == ProjectionResult::NotConverged) &&
           z.allFinite())
         {

@@ -31,11 +31,12 @@ struct MeshRings
 
 /// Rings of a triangle mesh (#F triangles of vertex indices into points, #V points); rest lengths
 /// are the edge lengths of these points.
-MeshRings BuildRings(const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
+MeshRings BuildRings(
+  const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
 
 struct FairingOptions
 {
-  int iterations = 10;         ///< fairing iterations per time step
+  int iterations = 10; ///< fairing iterations per time step
   int projectionIterations = 10;
   double projectionTolerance = 1e-9; ///< length units
   double maxProjectionStep = 1.0;    ///< length units

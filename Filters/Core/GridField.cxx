@@ -238,8 +238,8 @@ void ContractUpTo(
 // Weights up to MaxOrder (the larger of the two orders: the weights of each lower order are the
 // same as if computed alone), each field contracted to its own order.
 template <int MaxOrder>
-bool EvaluatePairOrder(const GridField& f0, const GridField& f1, const Vec3& x, int order0,
-  int order1, Jet& j0, Jet& j1)
+bool EvaluatePairOrder(
+  const GridField& f0, const GridField& f1, const Vec3& x, int order0, int order1, Jet& j0, Jet& j1)
 {
   PointStencil s;
   if (!MakePointStencil<MaxOrder>(x, f0.Dimensions(), f0.Origin(), f0.Spacing(), s))
@@ -325,11 +325,12 @@ bool GridField::Evaluate(const Vec3& x, int maxOrder, Jet& jet) const
   {
     return false;
   }
-  return WithOrder(maxOrder, [&](auto o) { return EvaluateOrder<decltype(o)::value>(*this, x, jet); });
+  return WithOrder(
+    maxOrder, [&](auto o) { return EvaluateOrder<decltype(o)::value>(*this, x, jet); });
 }
 
-bool GridField::EvaluatePair(const GridField& f0, const GridField& f1, const Vec3& x,
-  int maxOrder0, int maxOrder1, Jet& j0, Jet& j1)
+bool GridField::EvaluatePair(const GridField& f0, const GridField& f1, const Vec3& x, int maxOrder0,
+  int maxOrder1, Jet& j0, Jet& j1)
 {
   if (f0.Data.empty() || f1.Data.empty())
   {
@@ -350,8 +351,8 @@ bool GridField::EvaluatePair(const GridField& f0, const GridField& f1, const Vec
 
 namespace surftrack
 {
-ProjectionResult ProjectOntoLevelSet(const GridField& field, double iso, Vec3& x,
-  int maxIterations, double tolerance, double maxStep)
+ProjectionResult ProjectOntoLevelSet(
+  const GridField& field, double iso, Vec3& x, int maxIterations, double tolerance, double maxStep)
 {
   Vec3 y = x;
   Jet jet;

@@ -70,8 +70,8 @@ public:
   /// f0.Evaluate(x, maxOrder0, j0) and f1.Evaluate(x, maxOrder1, j1), with bitwise the same
   /// results, but when the two grids have exactly the same geometry the stencil weights are
   /// computed once for both. False (jets undefined) when x is outside either grid.
-  static bool EvaluatePair(const GridField& f0, const GridField& f1, const Vec3& x,
-    int maxOrder0, int maxOrder1, Jet& j0, Jet& j1);
+  static bool EvaluatePair(const GridField& f0, const GridField& f1, const Vec3& x, int maxOrder0,
+    int maxOrder1, Jet& j0, Jet& j1);
 
 private:
   std::array<int, 3> Dims{ { 0, 0, 0 } };
@@ -83,21 +83,20 @@ private:
 /// Outcome of moving a point onto a level set.
 enum class ProjectionResult
 {
-  Converged = 0,   ///< |f - iso| / |g| below the tolerance
-  NotConverged = 1,///< iterations exhausted (the point moved, but is not yet on the surface)
-  OutsideGrid = 2, ///< the point is, or would go, outside the grid (x is left where it was)
-  Degenerate = 3   ///< zero or non-finite gradient or value (x is left where it was)
+  Converged = 0,    ///< |f - iso| / |g| below the tolerance
+  NotConverged = 1, ///< iterations exhausted (the point moved, but is not yet on the surface)
+  OutsideGrid = 2,  ///< the point is, or would go, outside the grid (x is left where it was)
+  Degenerate = 3    ///< zero or non-finite gradient or value (x is left where it was)
 };
 
 /// Newton projection onto f = iso (paper Eq. 12): x <- x - (f - iso) g / |g|^2, each step
 /// shortened to at most maxStep, until the step is below tolerance (both in length units).
-ProjectionResult ProjectOntoLevelSet(const GridField& field, double iso, Vec3& x,
-  int maxIterations, double tolerance, double maxStep);
+ProjectionResult ProjectOntoLevelSet(
+  const GridField& field, double iso, Vec3& x, int maxIterations, double tolerance, double maxStep);
 
 /// 1-D Lagrange weights on the nodes 0..5 at local coordinate u (in node units):
 /// w[d][m] = d^d/du^d of the m-th basis polynomial at u, for d = 0..maxOrder (<= 3).
-void LagrangeWeights(
-  double u, std::array<std::array<double, StencilSize>, 4>& w, int maxOrder = 3);
+void LagrangeWeights(double u, std::array<std::array<double, StencilSize>, 4>& w, int maxOrder = 3);
 }
 
 #endif

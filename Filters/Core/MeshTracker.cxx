@@ -53,14 +53,15 @@ void MeshTracker::SetMesh(std::vector<Vec3> points, std::vector<std::array<int, 
   this->Ring = BuildRings(this->X, this->Tris);
 }
 
-void MeshTracker::ProjectOntoSurface(const GridField& field, double iso,
-  const TrackerOptions& options, const ParallelFor& parallelFor)
+void MeshTracker::ProjectOntoSurface(
+  const GridField& field, double iso, const TrackerOptions& options, const ParallelFor& parallelFor)
 {
   const double maxStep = MaxProjectionStep(field);
   const double tol = 1e-9 * field.MeanSpacing();
   // A mesh far off the surface needs many capped steps: allow enough to cross the grid.
   const auto& d = field.Dimensions();
-  const int iterations = std::max(d[0], std::max(d[1], d[2])) + options.fairing.projectionIterations;
+  const int iterations =
+    std::max(d[0], std::max(d[1], d[2])) + options.fairing.projectionIterations;
   parallelFor(this->X.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
@@ -116,8 +117,8 @@ void MeshTracker::ProjectOntoSurface(const GridField& field, double iso,
   }
 }
 
-bool MeshTracker::Sample(const GridField& f0, const GridField& f1, double dt, double a,
-  const Vec3& x, FieldSample& s)
+bool MeshTracker::Sample(
+  const GridField& f0, const GridField& f1, double dt, double a, const Vec3& x, FieldSample& s)
 {
   // The third derivatives are interpolated, the lower ones also differenced: a frame whose
   // weight is zero needs no third derivatives (they would enter only multiplied by 0).
@@ -234,8 +235,8 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
         continue;
       }
       Vec3 x = this->X[i];
-      const ProjectionResult pr = ProjectOntoLevelSet(f0, iso, x,
-        options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
+      const ProjectionResult pr = ProjectOntoLevelSet(
+        f0, iso, x, options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
       if (Reached(pr, f0, iso, x))
       {
         this->X[i] = x;
@@ -279,8 +280,8 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
         continue;
       }
       Vec3 x1 = this->X[i] + dt * rh[i].v;
-      const ProjectionResult pr = ProjectOntoLevelSet(f1, iso, x1,
-        options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
+      const ProjectionResult pr = ProjectOntoLevelSet(
+        f1, iso, x1, options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
       if (pr == ProjectionResult::OutsideGrid)
       {
         this->Stat[i] = VertexStatus::OutsideGrid;

@@ -71,8 +71,8 @@ public:
 
   /// The field's sample at x between two frames: the jet interpolated at a in [0,1], time
   /// derivatives from the frame difference. False when x is outside the grid.
-  static bool Sample(const GridField& f0, const GridField& f1, double dt, double a,
-    const Vec3& x, FieldSample& sample);
+  static bool Sample(const GridField& f0, const GridField& f1, double dt, double a, const Vec3& x,
+    FieldSample& sample);
 
   ///@{ Per-vertex state (#V each).
   const std::vector<Vec3>& Points() const { return this->X; }

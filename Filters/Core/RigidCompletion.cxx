@@ -17,8 +17,8 @@ Mat3 Cross(const Vec3& y)
 }
 }
 
-Neighbourhoods MakeNeighbourhoods(const std::vector<Vec3>& X,
-  const std::vector<std::vector<int>>& candidates, double radius)
+Neighbourhoods MakeNeighbourhoods(
+  const std::vector<Vec3>& X, const std::vector<std::vector<int>>& candidates, double radius)
 {
   Neighbourhoods n;
   n.radius = radius;
@@ -67,83 +67,83 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
     });
   };
   auto fit = [&]() {
-  parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-    {
-      // u(x_j) = c + (rho w) x y_j with y_j = (x_j - x_i)/rho, i.e. u = M_j theta,
-      // M_j = [-[y_j]x, I], theta = (rho w, c).
-      // Rotation is scaled by the neighbourhood's own extent rho (weighted RMS distance), so
-      // that the damping below compares its visibility with that of a generic shape that size.
-      double sumW = 0.0, sumWD2 = 0.0;
-      for (int e = nb.offsets[i]; e < nb.offsets[i + 1]; ++e)
+    parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
       {
-        const int j = nb.samples[e];
-        if (rows[j].valid)
+        // u(x_j) = c + (rho w) x y_j with y_j = (x_j - x_i)/rho, i.e. u = M_j theta,
+        // M_j = [-[y_j]x, I], theta = (rho w, c).
+        // Rotation is scaled by the neighbourhood's own extent rho (weighted RMS distance), so
+        // that the damping below compares its visibility with that of a generic shape that size.
+        double sumW = 0.0, sumWD2 = 0.0;
+        for (int e = nb.offsets[i]; e < nb.offsets[i + 1]; ++e)
         {
-          sumW += nb.weights[e];
-          sumWD2 += nb.weights[e] * (X[j] - X[i]).squaredNorm();
+          const int j = nb.samples[e];
+          if (rows[j].valid)
+          {
+            sumW += nb.weights[e];
+            sumWD2 += nb.weights[e] * (X[j] - X[i]).squaredNorm();
+          }
         }
-      }
-      if (!(sumWD2 > 0.0))
-      {
-        continue;
-      }
-      const double invRho = std::sqrt(sumW / sumWD2);
-      Mat6 N = Mat6::Zero();
-      Vec6 r = Vec6::Zero();
-      for (int e = nb.offsets[i]; e < nb.offsets[i + 1]; ++e)
-      {
-        const int j = nb.samples[e];
-        if (!rows[j].valid)
+        if (!(sumWD2 > 0.0))
         {
           continue;
         }
-        const double w = nb.weights[e];
-        const Mat3 Y = Cross((X[j] - X[i]) * invRho);
-        const Mat3 QY = Q[j] * Y;
-        N.block<3, 3>(0, 0) -= w * (Y * QY);       // (-Y)' Q (-Y) = -Y Q Y
-        N.block<3, 3>(0, 3) += w * (Y * Q[j]);     // (-Y)' Q = Y Q
-        N.block<3, 3>(3, 3) += w * Q[j];
-        r.head<3>() += w * (Y * q[j]);             // (-Y)' q
-        r.tail<3>() += w * q[j];
+        const double invRho = std::sqrt(sumW / sumWD2);
+        Mat6 N = Mat6::Zero();
+        Vec6 r = Vec6::Zero();
+        for (int e = nb.offsets[i]; e < nb.offsets[i + 1]; ++e)
+        {
+          const int j = nb.samples[e];
+          if (!rows[j].valid)
+          {
+            continue;
+          }
+          const double w = nb.weights[e];
+          const Mat3 Y = Cross((X[j] - X[i]) * invRho);
+          const Mat3 QY = Q[j] * Y;
+          N.block<3, 3>(0, 0) -= w * (Y * QY);   // (-Y)' Q (-Y) = -Y Q Y
+          N.block<3, 3>(0, 3) += w * (Y * Q[j]); // (-Y)' Q = Y Q
+          N.block<3, 3>(3, 3) += w * Q[j];
+          r.head<3>() += w * (Y * q[j]); // (-Y)' q
+          r.tail<3>() += w * q[j];
+        }
+        // Eliminate the translation c: what remains, S w' = s (S the Schur complement), is the
+        // rotation information that no translation explains. Filter it with factors
+        // e^2 / (e^2 + mu^2), mu = rigidDamping * (largest eigenvalue of the translation block):
+        // an invisible spin (e ~ 0) falls back to none, a visible one is kept almost unbiased.
+        const Mat3 Nww = N.block<3, 3>(0, 0);
+        const Mat3 Nwc = N.block<3, 3>(0, 3);
+        const Mat3 Ncc = N.block<3, 3>(3, 3);
+        const Eigen::SelfAdjointEigenSolver<Mat3> ecc(Ncc);
+        const double top = ecc.eigenvalues().maxCoeff();
+        if (!(top > 0.0) || !std::isfinite(top))
+        {
+          continue;
+        }
+        // Ncc^-1 with a round-off floor (a flat neighbourhood does not fix its sliding).
+        const Vec3 inv =
+          ecc.eigenvalues().unaryExpr([&](double e) { return e / (e * e + 1e-24 * top * top); });
+        const Mat3 NccInv = ecc.eigenvectors() * inv.asDiagonal() * ecc.eigenvectors().transpose();
+        const Mat3 S = Nww - Nwc * NccInv * Nwc.transpose();
+        const Vec3 sRhs = r.head<3>() - Nwc * (NccInv * r.tail<3>());
+        const Eigen::SelfAdjointEigenSolver<Mat3> es(S);
+        const double mu = rigidDamping * top;
+        Vec3 w = Vec3::Zero();
+        for (int k = 0; k < 3; ++k)
+        {
+          const double e = std::max(es.eigenvalues()[k], 0.0);
+          const Vec3 axis = es.eigenvectors().col(k);
+          w += (e / (e * e + mu * mu)) * axis.dot(sRhs) * axis;
+        }
+        Vec6 theta;
+        theta.head<3>() = w;
+        theta.tail<3>() = NccInv * (r.tail<3>() - Nwc.transpose() * w);
+        if (theta.allFinite())
+        {
+          fitted[i] = theta.tail<3>(); // u(x_i) = c
+        }
       }
-      // Eliminate the translation c: what remains, S w' = s (S the Schur complement), is the
-      // rotation information that no translation explains. Filter it with factors
-      // e^2 / (e^2 + mu^2), mu = rigidDamping * (largest eigenvalue of the translation block):
-      // an invisible spin (e ~ 0) falls back to none, a visible one is kept almost unbiased.
-      const Mat3 Nww = N.block<3, 3>(0, 0);
-      const Mat3 Nwc = N.block<3, 3>(0, 3);
-      const Mat3 Ncc = N.block<3, 3>(3, 3);
-      const Eigen::SelfAdjointEigenSolver<Mat3> ecc(Ncc);
-      const double top = ecc.eigenvalues().maxCoeff();
-      if (!(top > 0.0) || !std::isfinite(top))
-      {
-        continue;
-      }
-      // Ncc^-1 with a round-off floor (a flat neighbourhood does not fix its sliding).
-      const Vec3 inv = ecc.eigenvalues().unaryExpr(
-        [&](double e) { return e / (e * e + 1e-24 * top * top); });
-      const Mat3 NccInv = ecc.eigenvectors() * inv.asDiagonal() * ecc.eigenvectors().transpose();
-      const Mat3 S = Nww - Nwc * NccInv * Nwc.transpose();
-      const Vec3 sRhs = r.head<3>() - Nwc * (NccInv * r.tail<3>());
-      const Eigen::SelfAdjointEigenSolver<Mat3> es(S);
-      const double mu = rigidDamping * top;
-      Vec3 w = Vec3::Zero();
-      for (int k = 0; k < 3; ++k)
-      {
-        const double e = std::max(es.eigenvalues()[k], 0.0);
-        const Vec3 axis = es.eigenvectors().col(k);
-        w += (e / (e * e + mu * mu)) * axis.dot(sRhs) * axis;
-      }
-      Vec6 theta;
-      theta.head<3>() = w;
-      theta.tail<3>() = NccInv * (r.tail<3>() - Nwc.transpose() * w);
-      if (theta.allFinite())
-      {
-        fitted[i] = theta.tail<3>(); // u(x_i) = c
-      }
-    }
-  });
+    });
   };
 
   // Iteratively reweighted least squares, one reweighting: rows that disagree with the rigid

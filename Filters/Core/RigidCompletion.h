@@ -50,8 +50,8 @@ struct Neighbourhoods
 
 /// Neighbourhoods from candidate lists (for each vertex, the sample ids within radius of it, in
 /// any order; computed by the caller, e.g. with a point locator), weighted by distance.
-Neighbourhoods MakeNeighbourhoods(const std::vector<Vec3>& X,
-  const std::vector<std::vector<int>>& candidates, double radius);
+Neighbourhoods MakeNeighbourhoods(
+  const std::vector<Vec3>& X, const std::vector<std::vector<int>>& candidates, double radius);
 
 /// The level-set and curvature rows of one vertex (3x3), or invalid.
 struct RowBlock

@@ -30,8 +30,8 @@ namespace surftrack
 {
 enum class VelocityMethod
 {
-  Normal = 0,             ///< v = -f_t g / |g|^2 (paper Eq. 4): no tangential part
-  TotalVelocity = 1,      ///< level set + total-velocity rows [Stam and Schmidt 2011]
+  Normal = 0,              ///< v = -f_t g / |g|^2 (paper Eq. 4): no tangential part
+  TotalVelocity = 1,       ///< level set + total-velocity rows [Stam and Schmidt 2011]
   CurvatureInvariance = 2, ///< all six rows, weighted (paper Eq. 11)
   RigidCompletion = 3      ///< level set + curvature rows, completed by a neighbourhood's rigid
                            ///< motion where they say nothing (RigidCompletion.h)

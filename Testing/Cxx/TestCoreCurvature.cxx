@@ -49,14 +49,16 @@ void TestEllipsoid()
     Vec3 d(u(rng), u(rng), u(rng));
     d.normalize();
     // The point of the ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1 in direction d.
-    const Vec3 x = d / std::sqrt(d[0] * d[0] / (a * a) + d[1] * d[1] / (b * b) + d[2] * d[2] / (cc * cc));
+    const Vec3 x =
+      d / std::sqrt(d[0] * d[0] / (a * a) + d[1] * d[1] / (b * b) + d[2] * d[2] / (cc * cc));
     const Vec3 inv2(1 / (a * a), 1 / (b * b), 1 / (cc * cc));
     const Vec3 g = 2.0 * x.cwiseProduct(inv2);
     const Mat3 H = 2.0 * inv2.asDiagonal().toDenseMatrix();
     const double h = x.cwiseProduct(inv2).norm();
     const double abc2 = a * a * b * b * cc * cc;
     const double Kexact = 1.0 / (abc2 * std::pow(h, 4));
-    const double Hexact = -(x.squaredNorm() - a * a - b * b - cc * cc) / (2.0 * abc2 * std::pow(h, 3));
+    const double Hexact =
+      -(x.squaredNorm() - a * a - b * b - cc * cc) / (2.0 * abc2 * std::pow(h, 3));
     for (CurvatureFormula formula : Formulas)
     {
       double K, Hm;
@@ -185,7 +187,8 @@ void TestScaleInvariance()
   const CurvatureJet c7 = CurvatureDerivatives(scaled, CurvatureFormula::Kanatani);
   CheckSmall((c7.K - c.K) / c.K, 1e-10, "K invariant under f -> 7 f");
   CheckSmall((c7.H - c.H) / c.H, 1e-10, "H invariant under f -> 7 f");
-  CheckSmall((c7.gradK - c.gradK).norm() / c.gradK.norm(), 1e-10, "grad K invariant under f -> 7 f");
+  CheckSmall(
+    (c7.gradK - c.gradK).norm() / c.gradK.norm(), 1e-10, "grad K invariant under f -> 7 f");
 }
 }
 

@@ -15,8 +15,8 @@ namespace
 // Max errors of value, gradient, Hessian, third derivatives over random interior points.
 std::array<double, 4> Errors(const Smooth& s, int n)
 {
-  const GridField field = surftrack_test::SampleField(
-    [&](const Vec3& p) { return s.Value(p); }, n, -1.0, 1.0);
+  const GridField field =
+    surftrack_test::SampleField([&](const Vec3& p) { return s.Value(p); }, n, -1.0, 1.0);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.6, 0.6);
   std::array<double, 4> e{};
@@ -88,7 +88,8 @@ void TestPolynomialExactness()
   for (int t = 0; t < 100; ++t)
   {
     // Points anywhere in the grid, boundary cells included.
-    const Vec3 p = origin + Vec3(u(rng) + 1, u(rng) + 1, u(rng) + 1).cwiseProduct(spacing) * (n - 1) / 2;
+    const Vec3 p =
+      origin + Vec3(u(rng) + 1, u(rng) + 1, u(rng) + 1).cwiseProduct(spacing) * (n - 1) / 2;
     Jet jet;
     Check(field.Evaluate(p, 3, jet), "polynomial point inside grid");
     worst = std::max(worst, std::abs(jet.f - deriv(p, 0, 0, 0)));

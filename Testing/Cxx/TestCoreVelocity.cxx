@@ -24,8 +24,8 @@ Mat3 Cross(const Vec3& w)
 // The sample at (x, t = 0) of f(x, t) = f0(R(t)'(x - c(t))) with R(0) = I, c(0) = 0, angular
 // velocity w and translation velocity u: the material velocity is v = w x x + u, and
 //   f_t = -g'v,  g_t = W g - Hf v,  Hf_t = W Hf - Hf W - T[v]   (W = [w]x).
-FieldSample RigidSample(const Vec3& x, const Vec3& w, const Vec3& u, double fieldScale = 1.0,
-  double spaceScale = 1.0)
+FieldSample RigidSample(
+  const Vec3& x, const Vec3& w, const Vec3& u, double fieldScale = 1.0, double spaceScale = 1.0)
 {
   // Space scaled by s: f(x) = f0(x / s), so derivatives of order k gain s^-k.
   const Smooth f0;
@@ -87,7 +87,8 @@ void TestRigidMotions()
     }
     const VelocityResult tv = SolveVelocity(tr, Options(VelocityMethod::TotalVelocity));
     tvTrans = std::max(tvTrans, (tv.v - trans).norm() / trans.norm());
-    tvRot = std::max(tvRot, (SolveVelocity(rot, Options(VelocityMethod::TotalVelocity)).v - vRot).norm() / vRot.norm());
+    tvRot = std::max(tvRot,
+      (SolveVelocity(rot, Options(VelocityMethod::TotalVelocity)).v - vRot).norm() / vRot.norm());
     const Vec3 n = rot.jet.g.normalized();
     const VelocityResult nv = SolveVelocity(rot, Options(VelocityMethod::Normal));
     normalNormal = std::max(normalNormal, std::abs(nv.v.dot(n) - vRot.dot(n)) / vRot.norm());
@@ -130,7 +131,8 @@ void TestInvariance()
       os.lengthScale = s * o.lengthScale; // the length unit scales with space
       const VelocityResult rs = SolveVelocity(RigidSample(s * x, w, s * trans, 1.0, s), os);
       const double scale = r.v.norm();
-      fieldWorst = std::max({ fieldWorst, (rf.v - r.v).norm() / scale, (rf2.v - r.v).norm() / scale });
+      fieldWorst =
+        std::max({ fieldWorst, (rf.v - r.v).norm() / scale, (rf2.v - r.v).norm() / scale });
       spaceWorst = std::max(spaceWorst, (rs.v - s * r.v).norm() / (s * scale));
       detWorst = std::max({ detWorst, std::abs(rf.determinacy - r.determinacy),
         std::abs(rs.determinacy - r.determinacy) });

@@ -51,8 +51,8 @@ int main()
     }
   }
   vtkPolyData* out = tracker->GetOutput();
-  for (const char* name : { "Velocity", "NormalSpeed", "Residual", "Determinacy",
-         "SurfaceDistance", "FairingDisplacement", "Displacement", "Status" })
+  for (const char* name : { "Velocity", "NormalSpeed", "Residual", "Determinacy", "SurfaceDistance",
+         "FairingDisplacement", "Displacement", "Status" })
   {
     if (!out->GetPointData()->GetArray(name))
     {

@@ -52,8 +52,8 @@ namespace
 {
 constexpr int Grid = 32;
 constexpr int FramesPerRevolution = 48;
-constexpr int Frames = 16; // a third of a revolution
-constexpr double ErrorRange = 50.0; // % of the ball radius, the colour scale's top
+constexpr int Frames = 16;           // a third of a revolution
+constexpr double ErrorRange = 50.0;  // % of the ball radius, the colour scale's top
 constexpr double StripeWidth = 0.25; // ball radii
 constexpr double TCoordScale = 0.25; // (u, v) = (x, y) * scale + 0.5
 constexpr double Background[3] = { 0.32, 0.34, 0.43 };
@@ -156,12 +156,15 @@ vtkSmartPointer<vtkTexture> CheckerTexture()
 }
 
 // A camera looking at the centre of bounds from azimuth (about z, from -y) and elevation.
-void PlaceCamera(vtkCamera* camera, const double b[6], double azimuth, double elevation, double zoom)
+void PlaceCamera(
+  vtkCamera* camera, const double b[6], double azimuth, double elevation, double zoom)
 {
   const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const double radius =
-    0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
-  const double az = vtkMath::RadiansFromDegrees(azimuth), el = vtkMath::RadiansFromDegrees(elevation);
+  const double radius = 0.5 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
+  const double az = vtkMath::RadiansFromDegrees(azimuth),
+               el = vtkMath::RadiansFromDegrees(elevation);
   const double d[3] = { std::sin(az) * std::cos(el), -std::cos(az) * std::cos(el), std::sin(el) };
   const double dist = radius / std::tan(vtkMath::RadiansFromDegrees(15.0)) / zoom;
   camera->SetFocalPoint(c);
@@ -220,7 +223,8 @@ int main(int argc, char* argv[])
 {
   if (argc < 3)
   {
-    std::printf("usage: %s rotation|attributes normal|total|curvature|rigid -V baseline -T dir\n", argv[0]);
+    std::printf(
+      "usage: %s rotation|attributes normal|total|curvature|rigid -V baseline -T dir\n", argv[0]);
     return 2;
   }
   const std::string kind = argv[1];
@@ -285,7 +289,8 @@ int main(int argc, char* argv[])
     double x[3], e[3];
     tracked->GetPoint(i, x);
     exact->GetPoint(i, e);
-    const double d = 100.0 * std::sqrt(vtkMath::Distance2BetweenPoints(x, e)) / scene->GetBallRadius();
+    const double d =
+      100.0 * std::sqrt(vtkMath::Distance2BetweenPoints(x, e)) / scene->GetBallRadius();
     if (!std::isfinite(d))
     {
       return Fail("non-finite output point " + std::to_string(i));
@@ -296,7 +301,8 @@ int main(int argc, char* argv[])
   tracked->GetPointData()->AddArray(error);
   const double meanError = n ? sum / n : 0.0;
   std::printf("%s, %s: %lld vertices, mean error at the end %.3f %% of the ball radius\n",
-    kind.c_str(), vtkSurfaceTracker::GetVelocityMethodTitle(method), static_cast<long long>(n), meanError);
+    kind.c_str(), vtkSurfaceTracker::GetVelocityMethodTitle(method), static_cast<long long>(n),
+    meanError);
   if (n < 500)
   {
     return Fail("too few vertices tracked");
@@ -320,7 +326,8 @@ int main(int argc, char* argv[])
   {
     window->SetSize(390, 260);
     const double viewport[4] = { 0.0, 0.0, 300.0 / 390.0, 1.0 };
-    auto renderer = Panel(tracked, viewport, vtkSurfaceTracker::GetVelocityMethodTitle(method), viewBounds, -30.0, 40.0, 2.0);
+    auto renderer = Panel(tracked, viewport, vtkSurfaceTracker::GetVelocityMethodTitle(method),
+      viewBounds, -30.0, 40.0, 2.0);
     auto lut = ErrorLookupTable();
     vtkPolyDataMapper* mapper = MapperOf(renderer);
     mapper->SetScalarModeToUsePointFieldData();
@@ -395,7 +402,8 @@ int main(int argc, char* argv[])
     vtkNew<vtkPolyData> textured;
     textured->ShallowCopy(tracked);
     tracked->GetPointData()->SetActiveScalars("Stripes");
-    auto stripesView = Panel(tracked, left, vtkSurfaceTracker::GetVelocityMethodTitle(method), viewBounds, -10.0, 62.0, 2.1);
+    auto stripesView = Panel(tracked, left, vtkSurfaceTracker::GetVelocityMethodTitle(method),
+      viewBounds, -10.0, 62.0, 2.1);
     vtkPolyDataMapper* mapper = MapperOf(stripesView);
     mapper->SetScalarModeToUsePointFieldData();
     mapper->SelectColorArray("Stripes");

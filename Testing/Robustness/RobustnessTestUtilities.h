@@ -68,8 +68,7 @@ public:
   vtkTypeMacro(FunctionSource, vtkImageAlgorithm);
 
   std::function<double(double, double, double, double)> Function;
-  std::function<void(double t, std::array<int, 3>&, std::array<double, 3>&,
-    std::array<double, 3>&)>
+  std::function<void(double t, std::array<int, 3>&, std::array<double, 3>&, std::array<double, 3>&)>
     Geometry;
   std::vector<double> Times{ 0.0, 0.1, 0.2 };
   std::array<int, 3> Dimensions{ { 32, 32, 32 } };
@@ -80,8 +79,8 @@ public:
 protected:
   FunctionSource() { this->SetNumberOfInputPorts(0); }
 
-  void GeometryAt(double t, std::array<int, 3>& d, std::array<double, 3>& o,
-    std::array<double, 3>& s) const
+  void GeometryAt(
+    double t, std::array<int, 3>& d, std::array<double, 3>& o, std::array<double, 3>& s) const
   {
     d = this->Dimensions;
     o = this->Origin;
@@ -99,8 +98,8 @@ protected:
     std::array<int, 3> d;
     std::array<double, 3> o, s;
     this->GeometryAt(this->Times.empty() ? 0.0 : this->Times[0], d, o, s);
-    info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), 0, d[0] - 1, 0, d[1] - 1, 0,
-      d[2] - 1);
+    info->Set(
+      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1);
     info->Set(vtkDataObject::ORIGIN(), o.data(), 3);
     info->Set(vtkDataObject::SPACING(), s.data(), 3);
     if (this->Times.empty())

@@ -88,7 +88,8 @@ void NonFiniteField()
           r.SetMesh(DefaultSphere());
         }
         const std::string name = Method(std::string("non-finite field ") + std::to_string(bad) +
-            (given ? ", given mesh" : ", contour"), method);
+            (given ? ", given mesh" : ", contour"),
+          method);
         const auto counts = CheckOutput(name, r.Update(), r.mesh, false);
         Check(r.log->Has(r.log->Warnings, "non-finite field values"), name + ": no warning");
         Check(counts[2] > 0 && counts[0] + counts[3] > 0, name + ": expected some Status 2");
@@ -129,8 +130,8 @@ void EmptyMeshes()
     mesh->GetCellData()->Initialize();
     r.SetMesh(mesh);
     CheckOutput("points without cells", r.Update(), r.mesh, true);
-    Check(r.log->Has(r.log->Warnings, "surface input is empty"),
-      "points without cells: no warning");
+    Check(
+      r.log->Has(r.log->Warnings, "surface input is empty"), "points without cells: no warning");
   }
   {
     Run r;
@@ -244,8 +245,10 @@ void ConstantFields()
     r.tracker->SetIsoValue(5.0);
     r.SetMesh(DefaultSphere());
     const auto counts = CheckOutput("iso value above the maximum", r.Update(), r.mesh, false);
-    Check(counts[2] == r.mesh->GetNumberOfPoints(), "iso value above the maximum: expected all Status 2");
-    Check(r.log->Has(r.log->Warnings, "outside the range"), "iso value above the maximum: no warning");
+    Check(counts[2] == r.mesh->GetNumberOfPoints(),
+      "iso value above the maximum: expected all Status 2");
+    Check(
+      r.log->Has(r.log->Warnings, "outside the range"), "iso value above the maximum: no warning");
   }
 }
 
@@ -269,14 +272,16 @@ void GridAndTime()
     };
     r.SetMesh(DefaultSphere());
     const std::string name = std::string("grid change of the ") +
-      (change == 0 ? "origin" : change == 1 ? "spacing" : "dimensions");
+      (change == 0      ? "origin"
+          : change == 1 ? "spacing"
+                        : "dimensions");
     vtkPolyData* out = r.Update(0.3);
     CheckOutput(name, out, r.mesh, false);
     Check(r.log->Has(r.log->Errors, "different from the previous frame"), name + ": no error");
     Check(std::abs(TrackedTime(out) - 0.1) < 1e-12, name + ": tracking did not stop at 0.1");
   }
-  for (const auto& times : { std::vector<double>{ 0.0, 0.1, 0.05, 0.2 },
-         std::vector<double>{ 0.0, 0.1, 0.1, 0.2 } })
+  for (const auto& times :
+    { std::vector<double>{ 0.0, 0.1, 0.05, 0.2 }, std::vector<double>{ 0.0, 0.1, 0.1, 0.2 } })
   {
     Run r;
     r.source->Times = times;
@@ -333,9 +338,9 @@ void OddMeshes()
     // Non-manifold: three fins on one edge.
     for (int k = 0; k < 3; ++k)
     {
-      const vtkIdType f = mesh->GetPoints()->InsertNextPoint(
-        0.5 * (pa[0] + pb[0]) + (k == 0) * 0.05, 0.5 * (pa[1] + pb[1]) + (k == 1) * 0.05,
-        0.5 * (pa[2] + pb[2]) + (k == 2) * 0.05);
+      const vtkIdType f =
+        mesh->GetPoints()->InsertNextPoint(0.5 * (pa[0] + pb[0]) + (k == 0) * 0.05,
+          0.5 * (pa[1] + pb[1]) + (k == 1) * 0.05, 0.5 * (pa[2] + pb[2]) + (k == 2) * 0.05);
       const vtkIdType fin[3] = { a, b, f };
       mesh->GetPolys()->InsertNextCell(3, fin);
     }

@@ -51,8 +51,8 @@ void Sphere(const Vec3& c, double r, std::vector<Vec3>& X, std::vector<std::arra
     for (int s = 0; s < segments; ++s)
     {
       const double th = M_PI * a / rings, ph = 2 * M_PI * s / segments;
-      X.push_back(c + r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph),
-                            std::cos(th)));
+      X.push_back(
+        c + r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
     }
   X.push_back(c - Vec3(0, 0, r));
   const int south = static_cast<int>(X.size()) - 1;

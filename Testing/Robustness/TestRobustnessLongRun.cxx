@@ -79,11 +79,11 @@ long ResidentKiB()
 // percentiles, relative to the start.
 struct Quality
 {
-  double minAngle = 180.0;  // degrees, smallest angle of any triangle
-  double angleP1 = 0.0;     // 1st percentile of the triangles' smallest angles, degrees
-  double slivers = 0.0;     // fraction of triangles with a smallest angle below 10 degrees
-  double edgeSpread = 0.0;  // 95th / 5th percentile of the edge lengths
-  double edgeCV = 0.0;      // standard deviation / mean of the edge lengths
+  double minAngle = 180.0; // degrees, smallest angle of any triangle
+  double angleP1 = 0.0;    // 1st percentile of the triangles' smallest angles, degrees
+  double slivers = 0.0;    // fraction of triangles with a smallest angle below 10 degrees
+  double edgeSpread = 0.0; // 95th / 5th percentile of the edge lengths
+  double edgeCV = 0.0;     // standard deviation / mean of the edge lengths
 };
 
 Quality MeshQuality(vtkPolyData* mesh)
@@ -128,8 +128,9 @@ Quality MeshQuality(vtkPolyData* mesh)
   std::sort(angles.begin(), angles.end());
   q.minAngle = angles.front();
   q.angleP1 = angles[angles.size() / 100];
-  q.slivers = static_cast<double>(std::lower_bound(angles.begin(), angles.end(), 10.0) -
-                angles.begin()) / angles.size();
+  q.slivers =
+    static_cast<double>(std::lower_bound(angles.begin(), angles.end(), 10.0) - angles.begin()) /
+    angles.size();
   std::vector<double> lengths;
   double sum = 0.0, sum2 = 0.0;
   for (const auto& e : edges)
@@ -225,13 +226,12 @@ int main(int argc, char* argv[])
     rssFirst = rssFirst < 0 ? rss : rssFirst;
     rssLast = rss;
     Check(a.tracker->GetCachedTimeIndex() == step, "cached time index");
-    std::printf("step %d: %.1f s, ", step,
-      std::chrono::duration<double>(Clock::now() - start).count());
+    std::printf(
+      "step %d: %.1f s, ", step, std::chrono::duration<double>(Clock::now() - start).count());
     PrintQuality(qEnd);
     std::printf(", VmRSS %ld KiB, Status 0/1/2/3 = %lld/%lld/%lld/%lld\n", rss,
-      static_cast<long long>(counts[0]),
-      static_cast<long long>(counts[1]), static_cast<long long>(counts[2]),
-      static_cast<long long>(counts[3]));
+      static_cast<long long>(counts[0]), static_cast<long long>(counts[1]),
+      static_cast<long long>(counts[2]), static_cast<long long>(counts[3]));
   }
   const double secondsA = std::chrono::duration<double>(Clock::now() - start).count();
 
@@ -261,7 +261,7 @@ int main(int argc, char* argv[])
   std::printf("%d requests: %.1f s (%.1f ms per step); one request, fresh filter: %.1f s; "
               "bitwise equal: %s\n",
     checkpoints + 1, secondsA, 1000.0 * secondsA / steps, secondsB, same ? "yes" : "NO");
-  std::printf("TestRobustnessLongRun: %s (%d failures)\n", Failures() ? "FAILED" : "passed",
-    Failures());
+  std::printf(
+    "TestRobustnessLongRun: %s (%d failures)\n", Failures() ? "FAILED" : "passed", Failures());
   return Failures() ? 1 : 0;
 }
