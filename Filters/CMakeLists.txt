@@ -17,8 +17,10 @@ vtk_module_add_module(SurfaceTracking::Filters
     vtkPaperSceneSource
     vtkSurfaceTracker
   SOURCES
+    SurfaceTrackerAdapter.cxx
     SurfaceTrackerNeighbourhoods.cxx
   PRIVATE_HEADERS
+    SurfaceTrackerAdapter.h
     SurfaceTrackerNeighbourhoods.h)
 vtk_module_sources(SurfaceTracking::Filters PRIVATE $<TARGET_OBJECTS:SurfaceTrackingCore>)
 vtk_module_include(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")

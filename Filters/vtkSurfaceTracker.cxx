@@ -24,6 +24,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include "MeshTracker.h"
+#include "SurfaceTrackerAdapter.h"
 #include "SurfaceTrackerNeighbourhoods.h"
 
 #include <algorithm>
@@ -35,14 +36,27 @@ namespace
 {
 using surftrack::GridField;
 using surftrack::Vec3;
+using surftrack::adapter::SMPFor;
 
-// Runs the core's parallel loops on vtkSMPTools.
-void SMPFor(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body)
+// The public enums are the core's.
+template <typename Core>
+constexpr bool Same(int value, Core core)
 {
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) {
-    body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
-  });
+  return value == static_cast<int>(core);
 }
+static_assert(Same(vtkSurfaceTracker::NORMAL_VELOCITY, surftrack::VelocityMethod::Normal) &&
+    Same(vtkSurfaceTracker::TOTAL_VELOCITY, surftrack::VelocityMethod::TotalVelocity) &&
+    Same(vtkSurfaceTracker::CURVATURE_INVARIANCE, surftrack::VelocityMethod::CurvatureInvariance) &&
+    Same(vtkSurfaceTracker::RIGID_COMPLETION, surftrack::VelocityMethod::RigidCompletion),
+  "vtkSurfaceTracker::VelocityMethods must match surftrack::VelocityMethod");
+static_assert(Same(vtkSurfaceTracker::KANATANI, surftrack::CurvatureFormula::Kanatani) &&
+    Same(vtkSurfaceTracker::BELYAEV, surftrack::CurvatureFormula::Belyaev),
+  "vtkSurfaceTracker::CurvatureFormulas must match surftrack::CurvatureFormula");
+static_assert(Same(vtkSurfaceTracker::TRACKED, surftrack::VertexStatus::Tracked) &&
+    Same(vtkSurfaceTracker::OUTSIDE_GRID, surftrack::VertexStatus::OutsideGrid) &&
+    Same(vtkSurfaceTracker::DEGENERATE, surftrack::VertexStatus::Degenerate) &&
+    Same(vtkSurfaceTracker::UNDETERMINED, surftrack::VertexStatus::Undetermined),
+  "vtkSurfaceTracker::VertexStatus must match surftrack::VertexStatus");
 
 // Copies component 0 of any numeric array into doubles; counts non-finite values.
 struct CopyToDouble
@@ -111,6 +125,21 @@ vtkStandardNewMacro(vtkSurfaceTracker);
 vtkSurfaceTracker::vtkSurfaceTracker()
   : Internal(new Internals)
 {
+  const surftrack::TrackerOptions defaults;
+  this->IsoValue = defaults.iso;
+  this->VelocityMethod = static_cast<int>(defaults.velocity.method);
+  this->CurvatureFormula = static_cast<int>(defaults.velocity.formula);
+  this->LevelSetWeight = defaults.velocity.levelSetWeight;
+  this->TotalVelocityWeight = defaults.velocity.totalVelocityWeight;
+  this->CurvatureWeight = defaults.velocity.curvatureWeight;
+  this->SingularValueThreshold = defaults.velocity.singularValueThreshold;
+  this->NeighbourhoodRadius = defaults.rigid.neighbourhoodRadius;
+  this->CompletionThreshold = defaults.rigid.completionThreshold;
+  this->RigidDamping = defaults.rigid.rigidDamping;
+  this->FairingIterations = defaults.fairing.iterations;
+  this->FairingStiffness = defaults.fairing.stiffness;
+  this->AdaptiveStiffness = defaults.fairing.adaptiveStiffness;
+  this->ProjectionIterations = defaults.projection.iterations; // also the fairing's
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -491,19 +520,7 @@ int vtkSurfaceTracker::RequestData(
                     << "; vertices whose stencil touches them stop (Status DEGENERATE)");
   }
 
-  surftrack::TrackerOptions options;
-  options.velocity.method = static_cast<surftrack::VelocityMethod>(this->VelocityMethod);
-  options.velocity.formula = static_cast<surftrack::CurvatureFormula>(this->CurvatureFormula);
-  options.velocity.levelSetWeight = this->LevelSetWeight;
-  options.velocity.totalVelocityWeight = this->TotalVelocityWeight;
-  options.velocity.curvatureWeight = this->CurvatureWeight;
-  options.velocity.singularValueThreshold = this->SingularValueThreshold;
-  options.fairing.iterations = this->FairingIterations;
-  options.fairing.projectionIterations = this->ProjectionIterations;
-  options.fairingStiffness = this->FairingStiffness;
-  options.adaptiveStiffness = this->AdaptiveStiffness;
-  options.rigidDamping = this->RigidDamping;
-  options.velocity.completionThreshold = this->CompletionThreshold;
+  const surftrack::TrackerOptions options = surftrack::adapter::MakeOptions(this);
 
   if (this->CachedIndex < 0)
   {
@@ -610,11 +627,11 @@ int vtkSurfaceTracker::RequestData(
       }
     }
     in.Tracker.SetMesh(std::move(points), std::move(triangles));
-    in.Tracker.ProjectOntoSurface(frame, this->IsoValue, options, SMPFor);
-    if (this->VelocityMethod == RIGID_COMPLETION)
+    in.Tracker.ProjectOntoSurface(frame, options, SMPFor);
+    if (options.velocity.method == surftrack::VelocityMethod::RigidCompletion)
     {
       in.Tracker.SetNeighbourhoods(surftrack::MaterialNeighbourhoods(
-        in.Tracker.Points(), this->NeighbourhoodRadius * in.Tracker.LengthScale()));
+        in.Tracker.Points(), options.rigid.neighbourhoodRadius * in.Tracker.LengthScale()));
     }
     in.Frame = std::move(frame);
     in.Stopped = false;
@@ -645,7 +662,7 @@ int vtkSurfaceTracker::RequestData(
     }
     else
     {
-      in.Tracker.Step(in.Frame, frame, dt, this->IsoValue, options, SMPFor);
+      in.Tracker.Step(in.Frame, frame, dt, options, SMPFor);
       in.Frame = std::move(frame);
       this->CachedIndex = in.RequestedIndex;
       in.TrackedTime = in.TimeOf(this->CachedIndex);

@@ -234,21 +234,23 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double IsoValue = 0.0;
-  int VelocityMethod = RIGID_COMPLETION;
-  int CurvatureFormula = KANATANI;
-  double LevelSetWeight = 1.0;
-  double TotalVelocityWeight = 0.1;
-  double CurvatureWeight = 1.0;
-  double SingularValueThreshold = 1e-3;
-  int FairingIterations = 10;
-  double FairingStiffness = 0.5;
-  bool AdaptiveStiffness = false;
-  int ProjectionIterations = 10;
+  // The tracking parameters start at the core's defaults (the constructor reads them from
+  // surftrack::TrackerOptions, Filters/Core/TrackerOptions.h).
+  double IsoValue;
+  int VelocityMethod;
+  int CurvatureFormula;
+  double LevelSetWeight;
+  double TotalVelocityWeight;
+  double CurvatureWeight;
+  double SingularValueThreshold;
+  int FairingIterations;
+  double FairingStiffness;
+  bool AdaptiveStiffness;
+  int ProjectionIterations;
+  double NeighbourhoodRadius;
+  double CompletionThreshold;
+  double RigidDamping;
   double StartTime = -1e300;
-  double NeighbourhoodRadius = 1.5;
-  double CompletionThreshold = 0.3;
-  double RigidDamping = 1e-3;
 
 private:
   vtkSurfaceTracker(const vtkSurfaceTracker&) = delete;

@@ -1,5 +1,6 @@
 #include "BenchmarkMeasures.h"
 
+#include "SurfaceTrackerAdapter.h"
 #include "SurfaceTrackerNeighbourhoods.h"
 #include "vtkSurfaceTracker.h"
 
@@ -31,6 +32,7 @@ using surftrack::TrackerOptions;
 using surftrack::Vec3;
 using surftrack::VelocityMethod;
 using surftrack::VertexStatus;
+using surftrack::adapter::SMPFor;
 using Clock = std::chrono::steady_clock;
 
 double Ms(Clock::time_point a, Clock::time_point b)
@@ -125,48 +127,17 @@ bool UseBackend(const Backend& backend)
   return backend.name == vtkSMPTools::GetBackend();
 }
 
-void SMPFor(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body)
-{
-  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) {
-    body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
-  });
-}
-
 TrackerOptions DefaultOptions(VelocityMethod method, int fairingIterations)
 {
-  // The filter's defaults, read from it (they may change), as vtkSurfaceTracker passes them on.
   vtkNew<vtkSurfaceTracker> filter;
-  TrackerOptions options;
-  options.velocity.method = method;
-  options.velocity.formula =
-    static_cast<surftrack::CurvatureFormula>(filter->GetCurvatureFormula());
-  options.velocity.levelSetWeight = filter->GetLevelSetWeight();
-  options.velocity.totalVelocityWeight = filter->GetTotalVelocityWeight();
-  options.velocity.curvatureWeight = filter->GetCurvatureWeight();
-  options.velocity.singularValueThreshold = filter->GetSingularValueThreshold();
-  options.velocity.completionThreshold = filter->GetCompletionThreshold();
-  options.fairing.iterations = fairingIterations;
-  options.fairing.projectionIterations = filter->GetProjectionIterations();
-  options.fairingStiffness = filter->GetFairingStiffness();
-  options.adaptiveStiffness = filter->GetAdaptiveStiffness();
-  options.rigidDamping = filter->GetRigidDamping();
-  return options;
+  filter->SetVelocityMethod(static_cast<int>(method));
+  filter->SetFairingIterations(fairingIterations);
+  return surftrack::adapter::MakeOptions(filter);
 }
 
 const char* MethodName(VelocityMethod method)
 {
-  switch (method)
-  {
-    case VelocityMethod::Normal:
-      return "normal";
-    case VelocityMethod::TotalVelocity:
-      return "total";
-    case VelocityMethod::CurvatureInvariance:
-      return "curvature";
-    case VelocityMethod::RigidCompletion:
-      return "rigid";
-  }
-  return "?";
+  return vtkSurfaceTracker::GetVelocityMethodName(static_cast<int>(method));
 }
 
 MeshTracker StartTracker(const GridField& frame0, const std::vector<Vec3>& points,
@@ -175,12 +146,11 @@ MeshTracker StartTracker(const GridField& frame0, const std::vector<Vec3>& point
   MeshTracker tracker;
   tracker.SetMesh(points, triangles);
   const TrackerOptions options = DefaultOptions(VelocityMethod::CurvatureInvariance, 10);
-  tracker.ProjectOntoSurface(frame0, 0.0, options, SMPFor);
+  tracker.ProjectOntoSurface(frame0, options, SMPFor);
   if (rigid)
   {
-    vtkNew<vtkSurfaceTracker> filter;
     tracker.SetNeighbourhoods(surftrack::MaterialNeighbourhoods(
-      tracker.Points(), filter->GetNeighbourhoodRadius() * tracker.LengthScale()));
+      tracker.Points(), options.rigid.neighbourhoodRadius * tracker.LengthScale()));
   }
   return tracker;
 }
@@ -200,7 +170,7 @@ TrackRun Track(const MeshTracker& start, const Frames& frames, const TrackerOpti
     const double dt = frames.times[k + 1] - frames.times[k];
     const double c0 = ProcessCpuMs();
     const Clock::time_point t0 = Clock::now();
-    tracker.Step(frames.fields[k], frames.fields[k + 1], dt, 0.0, options, SMPFor);
+    tracker.Step(frames.fields[k], frames.fields[k + 1], dt, options, SMPFor);
     const Clock::time_point t1 = Clock::now();
     const double c1 = ProcessCpuMs();
     if (k >= warmup)
@@ -226,14 +196,14 @@ PhaseTimes SplitPhases(const MeshTracker& state, const Frames& frames, int step,
   const std::vector<Vec3>& X = state.Points();
   const std::vector<VertexStatus>& status = state.Status();
   const size_t n = X.size();
-  surftrack::VelocityOptions velocity = options.velocity;
-  velocity.lengthScale = state.LengthScale();
+  const surftrack::VelocityOptions& velocity = options.velocity;
+  const double length = state.LengthScale();
   const bool rigid = velocity.method == VelocityMethod::RigidCompletion;
   // MeshTracker.cxx's projection settings: steps of at most 4 cells, tolerance 1e-9 cells.
   const double maxStep = 4.0 * f1.MeanSpacing();
-  surftrack::FairingOptions fairing = options.fairing;
-  fairing.maxProjectionStep = maxStep;
-  fairing.projectionTolerance = std::min(fairing.projectionTolerance, 1e-9 * f1.MeanSpacing());
+  const double tolerance = std::min(1e-9, 1e-9 * f1.MeanSpacing());
+  const surftrack::ProjectionLimits fairing = { options.fairing.projectionIterations, tolerance,
+    maxStep };
 
   std::vector<FieldSample> samples(n);
   std::vector<char> sampled(n);
@@ -248,36 +218,28 @@ PhaseTimes SplitPhases(const MeshTracker& state, const Frames& frames, int step,
   };
   auto solve = [&](const std::vector<Vec3>& P, std::vector<VelocityResult>& results) {
     results.assign(n, VelocityResult());
-    std::vector<Vec3> fitted(n, Vec3::Zero());
-    std::vector<double> trust(n, 1.0);
     if (rigid)
     {
-      surftrack::VelocityOptions normalOnly = velocity; // rows only where the solve accepts g
-      normalOnly.method = VelocityMethod::Normal;
       std::vector<surftrack::RowBlock> rows(n);
       SMPFor(n, [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i)
         {
-          if (sampled[i] && surftrack::SolveVelocity(samples[i], normalOnly).valid)
+          if (sampled[i])
           {
-            Eigen::Matrix<double, 6, 3> A;
-            Eigen::Matrix<double, 6, 1> b;
-            surftrack::VelocityRows(samples[i], velocity, A, b);
-            rows[i].A = A.topRows<3>();
-            rows[i].b = b.head<3>();
-            rows[i].valid = rows[i].A.allFinite() && rows[i].b.allFinite();
+            rows[i] = surftrack::CompletionRows(samples[i], velocity, length);
           }
         }
       });
-      surftrack::FitRigidVelocities(
-        P, rows, state.GetNeighbourhoods(), options.rigidDamping, fitted, trust, SMPFor);
+      surftrack::CompleteVelocities(
+        P, rows, state.GetNeighbourhoods(), options.rigid, results, SMPFor);
+      return;
     }
     SMPFor(n, [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
       {
         if (sampled[i])
         {
-          results[i] = surftrack::SolveVelocity(samples[i], velocity, fitted[i], trust[i]);
+          results[i] = surftrack::SolveVelocity(samples[i], velocity, length);
         }
       }
     });
@@ -316,7 +278,7 @@ PhaseTimes SplitPhases(const MeshTracker& state, const Frames& frames, int step,
         }
         Vec3 x = X[i] + dt * rh[i].v;
         const surftrack::ProjectionResult pr = surftrack::ProjectOntoLevelSet(
-          f1, 0.0, x, options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
+          f1, 0.0, x, options.projection.iterations, tolerance, maxStep);
         if (pr == surftrack::ProjectionResult::Converged ||
           pr == surftrack::ProjectionResult::NotConverged)
         {
@@ -329,12 +291,13 @@ PhaseTimes SplitPhases(const MeshTracker& state, const Frames& frames, int step,
     std::vector<double> strength(n);
     for (size_t i = 0; i < n; ++i)
     {
-      strength[i] = moving[i] ? options.fairingStiffness : 0.0;
+      strength[i] = moving[i] ? options.fairing.stiffness : 0.0;
     }
     const Clock::time_point t7 = Clock::now();
-    if (fairing.iterations > 0)
+    if (options.fairing.iterations > 0)
     {
-      surftrack::FairMesh(f1, 0.0, state.Rings(), strength, fairing, x1, SMPFor);
+      surftrack::FairMesh(
+        f1, 0.0, state.Rings(), strength, options.fairing.iterations, fairing, x1, SMPFor);
     }
     const Clock::time_point t8 = Clock::now();
     derivatives.push_back(Ms(t0, t1) + Ms(t3, t4));

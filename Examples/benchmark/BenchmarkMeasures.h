@@ -37,10 +37,7 @@ struct Backend
 /// Selects the backend (vtkSMPTools::SetBackend and Initialize); false when it is not built in.
 bool UseBackend(const Backend& backend);
 
-/// The core's parallel loops on vtkSMPTools (as vtkSurfaceTracker runs them).
-void SMPFor(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body);
-
-/// vtkSurfaceTracker's defaults (read from a new one), with the given method and fairing.
+/// The options vtkSurfaceTracker gives the core with its defaults, the given method and fairing.
 surftrack::TrackerOptions DefaultOptions(surftrack::VelocityMethod method, int fairingIterations);
 
 /// Short method names: normal, total, curvature, rigid.

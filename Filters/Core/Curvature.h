@@ -18,15 +18,10 @@
 #define SurfaceTracking_Curvature_h
 
 #include "GridField.h"
+#include "TrackerOptions.h"
 
 namespace surftrack
 {
-enum class CurvatureFormula
-{
-  Kanatani = 0, ///< paper Eq. 9
-  Belyaev = 1   ///< paper Appendix A.2 (bordered Hessian)
-};
-
 /// The field's local data at one point and time: the spatial jet (value to third derivatives)
 /// and the time derivatives of the value, gradient and Hessian.
 struct FieldSample

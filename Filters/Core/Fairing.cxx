@@ -46,11 +46,11 @@ MeshRings BuildRings(
 }
 
 void FairMesh(const GridField& field, double iso, const MeshRings& rings,
-  const std::vector<double>& strength, const FairingOptions& options, std::vector<Vec3>& X,
-  const ParallelFor& parallelFor)
+  const std::vector<double>& strength, int iterations, const ProjectionLimits& projection,
+  std::vector<Vec3>& X, const ParallelFor& parallelFor)
 {
   std::vector<Vec3> next(X.size());
-  for (int it = 0; it < options.iterations; ++it)
+  for (int it = 0; it < iterations; ++it)
   {
     parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
       Jet jet;
@@ -90,8 +90,8 @@ void FairMesh(const GridField& field, double iso, const MeshRings& rings,
           continue;
         }
         Vec3 z = x + strength[i] * (y / count - x);
-        const ProjectionResult pr = ProjectOntoLevelSet(field, iso, z, options.projectionIterations,
-          options.projectionTolerance, options.maxProjectionStep);
+        const ProjectionResult pr = ProjectOntoLevelSet(
+          field, iso, z, projection.iterations, projection.tolerance, projection.maxStep);
         if ((pr == ProjectionResult::Converged || pr == ProjectionResult::NotConverged) &&
           z.allFinite())
         {

@@ -34,20 +34,13 @@ struct MeshRings
 MeshRings BuildRings(
   const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
 
-struct FairingOptions
-{
-  int iterations = 10; ///< fairing iterations per time step
-  int projectionIterations = 10;
-  double projectionTolerance = 1e-9; ///< length units
-  double maxProjectionStep = 1.0;    ///< length units
-};
-
-/// Fair the points X (#V) on the level set f = iso. strength (#V, each in [0,1]) is the fraction
-/// of the way each vertex moves toward its spring equilibrium per iteration; vertices with
-/// strength 0 do not move. Vertices whose projection fails stay where they were.
+/// Fair the points X (#V) on the level set f = iso by `iterations` passes. strength (#V, each in
+/// [0,1]) is the fraction of the way each vertex moves toward its spring equilibrium per pass;
+/// vertices with strength 0 do not move. Each pass ends with a projection within `projection`;
+/// vertices whose projection fails stay where they were.
 void FairMesh(const GridField& field, double iso, const MeshRings& rings,
-  const std::vector<double>& strength, const FairingOptions& options, std::vector<Vec3>& X,
-  const ParallelFor& parallelFor = SerialFor);
+  const std::vector<double>& strength, int iterations, const ProjectionLimits& projection,
+  std::vector<Vec3>& X, const ParallelFor& parallelFor = SerialFor);
 }
 
 #endif

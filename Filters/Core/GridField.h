@@ -94,6 +94,14 @@ enum class ProjectionResult
 ProjectionResult ProjectOntoLevelSet(
   const GridField& field, double iso, Vec3& x, int maxIterations, double tolerance, double maxStep);
 
+/// The arguments of ProjectOntoLevelSet that a caller works out once for many projections.
+struct ProjectionLimits
+{
+  int iterations;   ///< maxIterations
+  double tolerance; ///< length units
+  double maxStep;   ///< length units
+};
+
 /// 1-D Lagrange weights on the nodes 0..5 at local coordinate u (in node units):
 /// w[d][m] = d^d/du^d of the m-th basis polynomial at u, for d = 0..maxOrder (<= 3).
 void LagrangeWeights(double u, std::array<std::array<double, StencilSize>, 4>& w, int maxOrder = 3);

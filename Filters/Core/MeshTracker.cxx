@@ -31,12 +31,11 @@ bool Reached(ProjectionResult r, const GridField& field, double iso, const Vec3&
   return g > 0.0 && std::isfinite(g) && std::abs(jet.f - iso) < 0.1 * field.MeanSpacing() * g;
 }
 
-FairingOptions ResolvedFairing(const TrackerOptions& options, const GridField& f)
+// The limits of the step's projections: steps of at most MaxProjectionStep, converged below the
+// smaller of 1e-9 length units and 1e-9 cells.
+ProjectionLimits StepLimits(const GridField& f, int iterations)
 {
-  FairingOptions fo = options.fairing;
-  fo.maxProjectionStep = MaxProjectionStep(f);
-  fo.projectionTolerance = std::min(fo.projectionTolerance, 1e-9 * f.MeanSpacing());
-  return fo;
+  return { iterations, std::min(1e-9, 1e-9 * f.MeanSpacing()), MaxProjectionStep(f) };
 }
 }
 
@@ -54,14 +53,14 @@ void MeshTracker::SetMesh(std::vector<Vec3> points, std::vector<std::array<int, 
 }
 
 void MeshTracker::ProjectOntoSurface(
-  const GridField& field, double iso, const TrackerOptions& options, const ParallelFor& parallelFor)
+  const GridField& field, const TrackerOptions& options, const ParallelFor& parallelFor)
 {
+  const double iso = options.iso;
   const double maxStep = MaxProjectionStep(field);
   const double tol = 1e-9 * field.MeanSpacing();
   // A mesh far off the surface needs many capped steps: allow enough to cross the grid.
   const auto& d = field.Dimensions();
-  const int iterations =
-    std::max(d[0], std::max(d[1], d[2])) + options.fairing.projectionIterations;
+  const int iterations = std::max(d[0], std::max(d[1], d[2])) + options.projection.iterations;
   parallelFor(this->X.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
@@ -146,11 +145,10 @@ void MeshTracker::Velocities(const GridField& f0, const GridField& f1, double dt
   const std::vector<Vec3>& P, const TrackerOptions& options, const ParallelFor& parallelFor,
   std::vector<VelocityResult>& results)
 {
-  VelocityOptions velocity = options.velocity;
-  velocity.lengthScale = this->Length;
+  const VelocityOptions& velocity = options.velocity;
   const bool complete = velocity.method == VelocityMethod::RigidCompletion;
   results.assign(P.size(), VelocityResult());
-  std::vector<FieldSample> samples(complete ? P.size() : 0);
+  // Rigid completion needs every vertex's rows before any vertex is solved.
   std::vector<RowBlock> rows(complete ? P.size() : 0);
   parallelFor(P.size(), [&](std::size_t begin, std::size_t end) {
     FieldSample s;
@@ -165,48 +163,28 @@ void MeshTracker::Velocities(const GridField& f0, const GridField& f1, double dt
         this->Stat[i] = P[i].allFinite() ? VertexStatus::OutsideGrid : VertexStatus::Degenerate;
         continue;
       }
-      if (!complete)
+      if (complete)
       {
-        results[i] = SolveVelocity(s, velocity);
-        continue;
+        rows[i] = CompletionRows(s, velocity, this->Length);
       }
-      // Rigid completion needs every vertex's rows before any vertex is solved; a vertex whose
-      // gradient the solve rejects contributes no rows.
-      samples[i] = s;
-      if (UsableSample(s, velocity.lengthScale))
+      else
       {
-        Eigen::Matrix<double, 6, 3> A;
-        Eigen::Matrix<double, 6, 1> b;
-        VelocityRows(s, velocity, A, b);
-        rows[i].A = A.topRows<3>();
-        rows[i].b = b.head<3>();
-        rows[i].valid = rows[i].A.allFinite() && rows[i].b.allFinite();
+        results[i] = SolveVelocity(s, velocity, this->Length);
       }
     }
   });
-  if (!complete)
+  if (complete)
   {
-    return;
+    CompleteVelocities(P, rows, this->Near, options.rigid, results, parallelFor);
   }
-  std::vector<Vec3> fitted;
-  std::vector<double> trust;
-  FitRigidVelocities(P, rows, this->Near, options.rigidDamping, fitted, trust, parallelFor);
-  parallelFor(P.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-    {
-      if (this->Stat[i] != VertexStatus::OutsideGrid)
-      {
-        results[i] = SolveVelocity(samples[i], velocity, fitted[i], trust[i]);
-      }
-    }
-  });
 }
 
-void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, double iso,
+void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   const TrackerOptions& options, const ParallelFor& parallelFor)
 {
-  const double maxStep = MaxProjectionStep(f1);
-  const FairingOptions fairing = ResolvedFairing(options, f1);
+  const double iso = options.iso;
+  const ProjectionLimits limits = StepLimits(f1, options.projection.iterations);
+  const double maxStep = limits.maxStep;
   const size_t n = this->X.size();
   std::fill(this->V.begin(), this->V.end(), Vec3::Zero());
   std::fill(this->Res.begin(), this->Res.end(), 0.0);
@@ -235,8 +213,8 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
         continue;
       }
       Vec3 x = this->X[i];
-      const ProjectionResult pr = ProjectOntoLevelSet(
-        f0, iso, x, options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
+      const ProjectionResult pr =
+        ProjectOntoLevelSet(f0, iso, x, limits.iterations, limits.tolerance, limits.maxStep);
       if (Reached(pr, f0, iso, x))
       {
         this->X[i] = x;
@@ -280,8 +258,8 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
         continue;
       }
       Vec3 x1 = this->X[i] + dt * rh[i].v;
-      const ProjectionResult pr = ProjectOntoLevelSet(
-        f1, iso, x1, options.fairing.projectionIterations, fairing.projectionTolerance, maxStep);
+      const ProjectionResult pr =
+        ProjectOntoLevelSet(f1, iso, x1, limits.iterations, limits.tolerance, limits.maxStep);
       if (pr == ProjectionResult::OutsideGrid)
       {
         this->Stat[i] = VertexStatus::OutsideGrid;
@@ -300,7 +278,8 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
     }
   });
 
-  if (fairing.iterations <= 0 || !(options.fairingStiffness > 0.0))
+  const FairingOptions& fairing = options.fairing;
+  if (fairing.iterations <= 0 || !(fairing.stiffness > 0.0))
   {
     return;
   }
@@ -309,13 +288,14 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt, doub
   {
     const bool moving =
       this->Stat[i] != VertexStatus::OutsideGrid && this->Stat[i] != VertexStatus::Degenerate;
-    const double s = options.adaptiveStiffness
-      ? options.fairingStiffness * (1.0 - std::clamp(this->Det[i], 0.0, 1.0))
-      : options.fairingStiffness;
+    const double s = fairing.adaptiveStiffness
+      ? fairing.stiffness * (1.0 - std::clamp(this->Det[i], 0.0, 1.0))
+      : fairing.stiffness;
     strength[i] = moving ? s : 0.0;
   }
   const std::vector<Vec3> before = this->X;
-  FairMesh(f1, iso, this->Ring, strength, fairing, this->X, parallelFor);
+  const ProjectionLimits fairingLimits = StepLimits(f1, fairing.projectionIterations);
+  FairMesh(f1, iso, this->Ring, strength, fairing.iterations, fairingLimits, this->X, parallelFor);
   for (size_t i = 0; i < this->X.size(); ++i)
   {
     this->FairDisp[i] = this->X[i].allFinite() ? (this->X[i] - before[i]).norm() : 0.0;

@@ -16,6 +16,7 @@
 
 #include "Fairing.h"
 #include "RigidCompletion.h"
+#include "TrackerOptions.h"
 #include "Velocity.h"
 
 #include <array>
@@ -33,20 +34,6 @@ enum class VertexStatus : std::uint8_t
   Undetermined = 3 ///< moved, but part of the tangential velocity was not determined
 };
 
-struct TrackerOptions
-{
-  VelocityOptions velocity;
-  FairingOptions fairing;
-  /// Fraction of the way to the spring equilibrium per fairing iteration, in [0, 1].
-  double fairingStiffness = 0.5;
-  /// When true, each vertex's fairing strength is stiffness * (1 - Determinacy): well-determined
-  /// vertices are held, poorly determined ones follow their neighbours (paper's future work).
-  bool adaptiveStiffness = false;
-  /// RigidCompletion: damping of the fitted rotation, relative to the largest eigenvalue of each
-  /// neighbourhood's 6x6 system (RigidCompletion.h).
-  double rigidDamping = 1e-3;
-};
-
 class MeshTracker
 {
 public:
@@ -57,7 +44,7 @@ public:
   /// Move every vertex onto f = iso (Newton), flag failures, take the edge lengths of the
   /// projected mesh as the fairing rest lengths, and its median radius of curvature (inverse
   /// root mean square of the principal curvatures) as the length that scales the velocity rows.
-  void ProjectOntoSurface(const GridField& field, double iso, const TrackerOptions& options,
+  void ProjectOntoSurface(const GridField& field, const TrackerOptions& options,
     const ParallelFor& parallelFor = SerialFor);
 
   /// RigidCompletion: the fit samples around each vertex (built by the caller from the projected
@@ -66,8 +53,8 @@ public:
   const Neighbourhoods& GetNeighbourhoods() const { return this->Near; }
 
   /// Advance from f0 (time t0) to f1 (t0 + dt), dt > 0, the two grids of equal geometry.
-  void Step(const GridField& f0, const GridField& f1, double dt, double iso,
-    const TrackerOptions& options, const ParallelFor& parallelFor = SerialFor);
+  void Step(const GridField& f0, const GridField& f1, double dt, const TrackerOptions& options,
+    const ParallelFor& parallelFor = SerialFor);
 
   /// The field's sample at x between two frames: the jet interpolated at a in [0,1], time
   /// derivatives from the frame difference. False when x is outside the grid.

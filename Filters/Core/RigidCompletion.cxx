@@ -17,6 +17,23 @@ Mat3 Cross(const Vec3& y)
 }
 }
 
+RowBlock CompletionRows(const FieldSample& s, const VelocityOptions& options, double lengthScale)
+{
+  RowBlock rows;
+  if (UsableSample(s, lengthScale))
+  {
+    VelocityOptions rigid = options;
+    rigid.method = VelocityMethod::RigidCompletion;
+    Eigen::Matrix<double, 6, 3> A;
+    Eigen::Matrix<double, 6, 1> b;
+    VelocityRows(s, rigid, lengthScale, A, b);
+    rows.A = A.topRows<3>();
+    rows.b = b.head<3>();
+    rows.valid = rows.A.allFinite() && rows.b.allFinite();
+  }
+  return rows;
+}
+
 Neighbourhoods MakeNeighbourhoods(
   const std::vector<Vec3>& X, const std::vector<std::vector<int>>& candidates, double radius)
 {
@@ -184,5 +201,31 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
   weigh(robust);
   fit();
   trust = robust;
+}
+
+void CompleteVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>& rows,
+  const Neighbourhoods& neighbourhoods, const RigidCompletionOptions& options,
+  std::vector<VelocityResult>& results, const ParallelFor& parallelFor)
+{
+  std::vector<Vec3> fitted;
+  std::vector<double> trust;
+  FitRigidVelocities(X, rows, neighbourhoods, options.rigidDamping, fitted, trust, parallelFor);
+  results.assign(X.size(), VelocityResult());
+  parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
+    Eigen::Matrix<double, 6, 3> A;
+    Eigen::Matrix<double, 6, 1> b;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      if (!rows[i].valid)
+      {
+        continue;
+      }
+      A.topRows<3>() = rows[i].A;
+      b.head<3>() = rows[i].b;
+      // Rows weighted by trust against the prior: the same as damping lambda / sqrt(trust).
+      const double threshold = options.completionThreshold / std::sqrt(std::max(trust[i], 1e-12));
+      SolveDamped(A, b, 3, threshold, fitted[i], results[i]);
+    }
+  });
 }
 }

@@ -30,8 +30,8 @@
 #ifndef SurfaceTracking_RigidCompletion_h
 #define SurfaceTracking_RigidCompletion_h
 
-#include "GridField.h"
 #include "Parallel.h"
+#include "Velocity.h"
 
 #include <vector>
 
@@ -61,6 +61,11 @@ struct RowBlock
   bool valid = false;
 };
 
+/// The rows of a sample (VelocityRows of RigidCompletion, lengthScale as there); invalid when
+/// the sample cannot be solved (UsableSample) or a row is not finite.
+RowBlock CompletionRows(
+  const FieldSample& sample, const VelocityOptions& options, double lengthScale);
+
 /// The rigid velocity fitted around each vertex, evaluated at the vertex (#V). Vertices without
 /// valid samples nearby get zero.
 /// trust (#V, in (0, 1]): the robustness weight each vertex's rows earned in the fit (1: they
@@ -68,6 +73,13 @@ struct RowBlock
 void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>& rows,
   const Neighbourhoods& neighbourhoods, double rigidDamping, std::vector<Vec3>& fitted,
   std::vector<double>& trust, const ParallelFor& parallelFor = SerialFor);
+
+/// Steps 1 and 2 above for every vertex: FitRigidVelocities, then each vertex's own rows solved
+/// by damped least squares toward its fitted rigid velocity (SolveDamped, damping
+/// completionThreshold / sqrt(trust)). Vertices with invalid rows get an invalid result (#V).
+void CompleteVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>& rows,
+  const Neighbourhoods& neighbourhoods, const RigidCompletionOptions& options,
+  std::vector<VelocityResult>& results, const ParallelFor& parallelFor = SerialFor);
 }
 
 #endif

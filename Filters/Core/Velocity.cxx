@@ -15,13 +15,12 @@ bool AllFinite(const FieldSample& s)
 }
 }
 
-int VelocityRows(const FieldSample& s, const VelocityOptions& o, Eigen::Matrix<double, 6, 3>& A,
-  Eigen::Matrix<double, 6, 1>& b)
+int VelocityRows(const FieldSample& s, const VelocityOptions& o, double l,
+  Eigen::Matrix<double, 6, 3>& A, Eigen::Matrix<double, 6, 1>& b)
 {
   const Vec3& g = s.jet.g;
   const double norm = g.norm();
   const Vec3 n = g / norm;
-  const double l = o.lengthScale;
 
   // Level set, divided by |g|: n'v = -f_t / |g|.
   A.row(0) = o.levelSetWeight * n.transpose();
@@ -109,11 +108,10 @@ bool UsableSample(const FieldSample& s, double lengthScale)
   return AllFinite(s) && gg > 0.0 && std::isfinite(gg) && std::sqrt(gg) * l > 1e-9 * fieldScale;
 }
 
-VelocityResult SolveVelocity(
-  const FieldSample& s, const VelocityOptions& o, const Vec3& prior, double trust)
+VelocityResult SolveVelocity(const FieldSample& s, const VelocityOptions& o, double lengthScale)
 {
   VelocityResult r;
-  if (!UsableSample(s, o.lengthScale))
+  if (!UsableSample(s, lengthScale))
   {
     return r;
   }
@@ -128,16 +126,8 @@ VelocityResult SolveVelocity(
   }
   Eigen::Matrix<double, 6, 3> A;
   Eigen::Matrix<double, 6, 1> b;
-  const int rows = VelocityRows(s, o, A, b);
-  if (o.method == VelocityMethod::RigidCompletion)
-  {
-    // Rows weighted by trust against the prior: the same as damping lambda / sqrt(trust).
-    SolveDamped(A, b, rows, o.completionThreshold / std::sqrt(std::max(trust, 1e-12)), prior, r);
-  }
-  else
-  {
-    SolveDamped(A, b, rows, o.singularValueThreshold, Vec3::Zero(), r);
-  }
+  const int rows = VelocityRows(s, o, lengthScale, A, b);
+  SolveDamped(A, b, rows, o.singularValueThreshold, Vec3::Zero(), r);
   return r;
 }
 }

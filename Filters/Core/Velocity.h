@@ -10,7 +10,7 @@
 // Row scaling (so that the solution does not change when f is multiplied by a positive constant,
 // and scales with space): every row is divided so that its right-hand side is a velocity,
 //   level set / |g|,  total velocity * l / |g|,  H row * l^2,  K row * l^3,
-// with l one length for the whole surface, VelocityOptions::lengthScale: the caller passes the
+// with l one length for the whole surface, the lengthScale argument: the caller passes the
 // median radius of curvature of the initial surface (MeshTracker does). On features of that
 // size every row's coefficients are of order one (on a sphere of radius l: |n| = 1,
 // |l P Hf / |g|| = 1, |l^2 grad H| = 1, |l^3 grad K| = 2), so the weights compare like with like;
@@ -28,37 +28,6 @@
 
 namespace surftrack
 {
-enum class VelocityMethod
-{
-  Normal = 0,              ///< v = -f_t g / |g|^2 (paper Eq. 4): no tangential part
-  TotalVelocity = 1,       ///< level set + total-velocity rows [Stam and Schmidt 2011]
-  CurvatureInvariance = 2, ///< all six rows, weighted (paper Eq. 11)
-  RigidCompletion = 3      ///< level set + curvature rows, completed by a neighbourhood's rigid
-                           ///< motion where they say nothing (RigidCompletion.h)
-};
-
-struct VelocityOptions
-{
-  VelocityMethod method = VelocityMethod::CurvatureInvariance;
-  CurvatureFormula formula = CurvatureFormula::Kanatani;
-  /// Weight of the level-set row (all methods but Normal, which solves it exactly).
-  double levelSetWeight = 1.0;
-  /// Weight of the three total-velocity rows in CurvatureInvariance (TotalVelocity uses 1).
-  double totalVelocityWeight = 0.1;
-  /// Weight of the two curvature rows in CurvatureInvariance.
-  double curvatureWeight = 1.0;
-  /// Relative damping of the weighted system: singular values well below
-  /// singularValueThreshold * sigma_max are not solved for (dimensionless).
-  double singularValueThreshold = 1e-3;
-  /// RigidCompletion: the same damping, toward the fitted rigid velocity instead of zero. Larger
-  /// than singularValueThreshold, because finite-difference noise in the curvature gradients
-  /// gives the rows spurious singular values of order 1e-3 (measured on a 48^3 grid); the
-  /// neighbourhood fit, which averages many vertices, is the better source there.
-  double completionThreshold = 0.3;
-  /// The length l that scales the rows (length units): the typical radius of curvature.
-  double lengthScale = 1.0;
-};
-
 struct VelocityResult
 {
   Vec3 v = Vec3::Zero();    ///< surface velocity, L/T
@@ -72,19 +41,20 @@ struct VelocityResult
 /// level set; then for TotalVelocity and CurvatureInvariance the three total-velocity rows; then
 /// for CurvatureInvariance and RigidCompletion the H and K rows. Returns the number of rows used
 /// (1, 4, 6 or 3). A and b are filled in their first rows.
-int VelocityRows(const FieldSample& sample, const VelocityOptions& options,
+/// lengthScale is the row-scaling length l above.
+int VelocityRows(const FieldSample& sample, const VelocityOptions& options, double lengthScale,
   Eigen::Matrix<double, 6, 3>& A, Eigen::Matrix<double, 6, 1>& b);
 
 /// True when a sample can be solved: finite values and a gradient that stands out of the
-/// round-off of the field's own scale (lengthScale as in VelocityOptions). SolveVelocity returns
-/// an invalid result for any other sample.
+/// round-off of the field's own scale (lengthScale: l above). SolveVelocity returns an invalid
+/// result for any other sample.
 bool UsableSample(const FieldSample& sample, double lengthScale);
 
-/// Solve for the velocity at a sample. For RigidCompletion, prior is the velocity taken where
-/// the rows say nothing (the fitted rigid velocity); the other methods use 0 there.
-/// trust in (0, 1] scales the rows against the prior (RigidCompletion only).
-VelocityResult SolveVelocity(const FieldSample& sample, const VelocityOptions& options,
-  const Vec3& prior = Vec3::Zero(), double trust = 1.0);
+/// Solve for the velocity at a sample from its own rows, damped toward zero where they say
+/// nothing (singularValueThreshold). For RigidCompletion these are its rows alone; the tracker
+/// completes them from the neighbourhood instead (CompleteVelocities, RigidCompletion.h).
+VelocityResult SolveVelocity(
+  const FieldSample& sample, const VelocityOptions& options, double lengthScale);
 
 /// Damped least squares argmin |A v - b|^2 + lambda^2 |v - prior|^2 over the first `rows` rows,
 /// lambda = threshold * sigma_max; fills v, residual, determinacy and rank of the result.

@@ -75,7 +75,7 @@ void TestRigidMotions()
     {
       VelocityOptions ci = Options(VelocityMethod::CurvatureInvariance, 0.0);
       ci.formula = formula;
-      const VelocityResult r = SolveVelocity(rot, ci);
+      const VelocityResult r = SolveVelocity(rot, ci, 1.0);
       if (r.rank == 3)
       {
         ++determined;
@@ -83,14 +83,15 @@ void TestRigidMotions()
       }
       VelocityOptions all = Options(VelocityMethod::CurvatureInvariance, 1.0);
       all.formula = formula;
-      ciTrans = std::max(ciTrans, (SolveVelocity(tr, all).v - trans).norm() / trans.norm());
+      ciTrans = std::max(ciTrans, (SolveVelocity(tr, all, 1.0).v - trans).norm() / trans.norm());
     }
-    const VelocityResult tv = SolveVelocity(tr, Options(VelocityMethod::TotalVelocity));
+    const VelocityResult tv = SolveVelocity(tr, Options(VelocityMethod::TotalVelocity), 1.0);
     tvTrans = std::max(tvTrans, (tv.v - trans).norm() / trans.norm());
     tvRot = std::max(tvRot,
-      (SolveVelocity(rot, Options(VelocityMethod::TotalVelocity)).v - vRot).norm() / vRot.norm());
+      (SolveVelocity(rot, Options(VelocityMethod::TotalVelocity), 1.0).v - vRot).norm() /
+        vRot.norm());
     const Vec3 n = rot.jet.g.normalized();
-    const VelocityResult nv = SolveVelocity(rot, Options(VelocityMethod::Normal));
+    const VelocityResult nv = SolveVelocity(rot, Options(VelocityMethod::Normal), 1.0);
     normalNormal = std::max(normalNormal, std::abs(nv.v.dot(n) - vRot.dot(n)) / vRot.norm());
     normalTan = std::max(normalTan, (nv.v - nv.v.dot(n) * n).norm());
   }
@@ -122,14 +123,13 @@ void TestInvariance()
     {
       VelocityOptions o;
       o.method = m; // defaults, including the total-velocity weight
-      const VelocityResult r = SolveVelocity(RigidSample(x, w, trans), o);
-      const VelocityResult rf = SolveVelocity(RigidSample(x, w, trans, 1e3), o);
-      const VelocityResult rf2 = SolveVelocity(RigidSample(x, w, trans, 1e-3), o);
+      const VelocityResult r = SolveVelocity(RigidSample(x, w, trans), o, 1.0);
+      const VelocityResult rf = SolveVelocity(RigidSample(x, w, trans, 1e3), o, 1.0);
+      const VelocityResult rf2 = SolveVelocity(RigidSample(x, w, trans, 1e-3), o, 1.0);
       // Space scaled by 10: the point moves to 10 x, velocities scale by 10.
       const double s = 10.0;
-      VelocityOptions os = o;
-      os.lengthScale = s * o.lengthScale; // the length unit scales with space
-      const VelocityResult rs = SolveVelocity(RigidSample(s * x, w, s * trans, 1.0, s), os);
+      // The length unit l scales with space too: 1 -> s.
+      const VelocityResult rs = SolveVelocity(RigidSample(s * x, w, s * trans, 1.0, s), o, s);
       const double scale = r.v.norm();
       fieldWorst =
         std::max({ fieldWorst, (rf.v - r.v).norm() / scale, (rf2.v - r.v).norm() / scale });
@@ -150,10 +150,10 @@ void TestDegenerate()
 {
   FieldSample s; // zero gradient
   VelocityOptions o;
-  Check(!SolveVelocity(s, o).valid, "zero gradient is reported invalid");
+  Check(!SolveVelocity(s, o, 1.0).valid, "zero gradient is reported invalid");
   s.jet.g = Vec3(1, 0, 0);
   s.ft = NAN;
-  Check(!SolveVelocity(s, o).valid, "NaN time derivative is reported invalid");
+  Check(!SolveVelocity(s, o, 1.0).valid, "NaN time derivative is reported invalid");
   // A sphere: the tangential velocity is undetermined by level set + curvature rows.
   FieldSample sphere;
   const Vec3 x(0.3, 0.4, 0.0);
@@ -163,7 +163,7 @@ void TestDegenerate()
   sphere.gt = -sphere.jet.H * Vec3(0.1, 0, 0);
   VelocityOptions ci = Options(VelocityMethod::CurvatureInvariance, 0.0);
   ci.singularValueThreshold = 1e-6;
-  const VelocityResult r = SolveVelocity(sphere, ci);
+  const VelocityResult r = SolveVelocity(sphere, ci, 1.0);
   Check(r.valid && r.rank == 1, "sphere: only the normal direction is determined", r.rank, 1);
   CheckSmall(r.determinacy, 1e-12, "sphere: determinacy 0 without total-velocity rows");
 }

@@ -85,7 +85,7 @@ int main()
     tracker.SetMesh(X, T);
     TrackerOptions options;
     options.velocity.method = static_cast<VelocityMethod>(method);
-    tracker.ProjectOntoSurface(f0, 0.0, options);
+    tracker.ProjectOntoSurface(f0, options);
     if (options.velocity.method == VelocityMethod::RigidCompletion)
     {
       const double radius = 1.5 * tracker.LengthScale();
@@ -96,7 +96,7 @@ int main()
             candidates[i].push_back(static_cast<int>(j));
       tracker.SetNeighbourhoods(MakeNeighbourhoods(tracker.Points(), candidates, radius));
     }
-    tracker.Step(f0, f1, 0.1, 0.0, options);
+    tracker.Step(f0, f1, 0.1, options);
     double dx = 0.0;
     for (size_t i = 0; i < X.size(); ++i)
     {

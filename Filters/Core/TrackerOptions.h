@@ -1,0 +1,98 @@
+// SurfaceTracking core: every choice the tracker takes, with its default, in one place.
+//
+// These defaults are vtkSurfaceTracker's: the filter takes its initial property values from a
+// default TrackerOptions, and hands its properties to the core as one (vtkSurfaceTracker.cxx,
+// SurfaceTrackerAdapter.cxx). Only choices are stored. What follows from the data is worked out
+// where it is used and never written back: the row-scaling length l (the initial surface's median
+// radius of curvature, MeshTracker::LengthScale()) and the Newton limits that follow from the
+// grid spacing (MeshTracker.cxx).
+#ifndef SurfaceTracking_TrackerOptions_h
+#define SurfaceTracking_TrackerOptions_h
+
+namespace surftrack
+{
+/// Which conditions determine the velocity (Velocity.h, RigidCompletion.h).
+enum class VelocityMethod
+{
+  Normal = 0,              ///< v = -f_t g / |g|^2 (paper Eq. 4): no tangential part
+  TotalVelocity = 1,       ///< level set + total-velocity rows [Stam and Schmidt 2011]
+  CurvatureInvariance = 2, ///< all six rows, weighted (paper Eq. 11)
+  RigidCompletion = 3      ///< level set + curvature rows, completed by a neighbourhood's rigid
+                           ///< motion where they say nothing (RigidCompletion.h)
+};
+
+/// Formula for the Gaussian curvature (Curvature.h); the mean curvature is the same in both.
+enum class CurvatureFormula
+{
+  Kanatani = 0, ///< paper Eq. 9
+  Belyaev = 1   ///< paper Appendix A.2 (bordered Hessian)
+};
+
+/// The per-vertex rows and their solve (Velocity.h).
+struct VelocityOptions
+{
+  /// Rigid completion: better than curvature invariance, the paper's method, on every scene of
+  /// the experiments (Examples/RESULTS.md).
+  VelocityMethod method = VelocityMethod::RigidCompletion;
+  CurvatureFormula formula = CurvatureFormula::Kanatani;
+  /// Weight of the level-set row (all methods but Normal, which solves it exactly).
+  double levelSetWeight = 1.0;
+  /// Weight of the three total-velocity rows in CurvatureInvariance (TotalVelocity uses 1).
+  double totalVelocityWeight = 0.1;
+  /// Weight of the two curvature rows in CurvatureInvariance.
+  double curvatureWeight = 1.0;
+  /// Relative damping of the weighted system, a Tikhonov damping and not a cut-off: lambda =
+  /// singularValueThreshold * sigma_max, filter factors sigma^2 / (sigma^2 + lambda^2), so
+  /// directions with sigma well below lambda get no velocity, those well above are solved
+  /// exactly, continuously in between (dimensionless).
+  double singularValueThreshold = 1e-3;
+};
+
+/// Rigid completion (RigidCompletion.h).
+struct RigidCompletionOptions
+{
+  /// Radius R of the material neighbourhoods, in units of the row-scaling length l (1 = the
+  /// radius of a sphere of the surface's typical curvature).
+  double neighbourhoodRadius = 1.5;
+  /// The same damping as VelocityOptions::singularValueThreshold, toward the fitted rigid
+  /// velocity instead of zero. Larger, because finite-difference noise in the curvature
+  /// gradients gives the rows spurious singular values of order 1e-3 (measured on a 48^3 grid);
+  /// the neighbourhood fit, which averages many vertices, is the better source there.
+  double completionThreshold = 0.3;
+  /// Damping of each neighbourhood's fitted rotation, relative to the largest eigenvalue of its
+  /// translation block, so that an invisible spin falls back to none.
+  double rigidDamping = 1e-3;
+};
+
+/// Mesh fairing after each step (Fairing.h, paper Sec. 3.4).
+struct FairingOptions
+{
+  int iterations = 10; ///< fairing passes per step; 0 disables fairing
+  /// Fraction of the way to the spring equilibrium per pass, in [0, 1].
+  double stiffness = 0.5;
+  /// When true, each vertex's fairing strength is stiffness * (1 - Determinacy): well-determined
+  /// vertices are held, poorly determined ones follow their neighbours (paper's future work).
+  bool adaptiveStiffness = false;
+  /// Newton iterations of the projection that ends each pass.
+  int projectionIterations = 10;
+};
+
+/// Newton projection of the vertices onto the surface (paper Eq. 12).
+struct ProjectionOptions
+{
+  /// Iterations of the projection onto the next frame after each step, and of stopped vertices
+  /// onto the current frame before it (the start allows as many more as the grid is wide).
+  int iterations = 10;
+};
+
+struct TrackerOptions
+{
+  double iso = 0.0; ///< the tracked surface f = iso
+  VelocityOptions velocity;
+  RigidCompletionOptions rigid;
+  FairingOptions fairing;
+  ProjectionOptions projection;
+};
+}
+
+#endif

@@ -1,0 +1,39 @@
+#include "SurfaceTrackerAdapter.h"
+
+#include "vtkSMPTools.h"
+#include "vtkSurfaceTracker.h"
+
+namespace surftrack
+{
+namespace adapter
+{
+TrackerOptions MakeOptions(vtkSurfaceTracker* f)
+{
+  TrackerOptions o;
+  o.iso = f->GetIsoValue();
+  o.velocity.method = static_cast<VelocityMethod>(f->GetVelocityMethod());
+  o.velocity.formula = static_cast<CurvatureFormula>(f->GetCurvatureFormula());
+  o.velocity.levelSetWeight = f->GetLevelSetWeight();
+  o.velocity.totalVelocityWeight = f->GetTotalVelocityWeight();
+  o.velocity.curvatureWeight = f->GetCurvatureWeight();
+  o.velocity.singularValueThreshold = f->GetSingularValueThreshold();
+  o.rigid.neighbourhoodRadius = f->GetNeighbourhoodRadius();
+  o.rigid.completionThreshold = f->GetCompletionThreshold();
+  o.rigid.rigidDamping = f->GetRigidDamping();
+  o.fairing.iterations = f->GetFairingIterations();
+  o.fairing.stiffness = f->GetFairingStiffness();
+  o.fairing.adaptiveStiffness = f->GetAdaptiveStiffness();
+  // One property for both: every Newton projection of the step and of the fairing.
+  o.fairing.projectionIterations = f->GetProjectionIterations();
+  o.projection.iterations = f->GetProjectionIterations();
+  return o;
+}
+
+void SMPFor(std::size_t n, const std::function<void(std::size_t, std::size_t)>& body)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) {
+    body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
+  });
+}
+}
+}
