@@ -1,6 +1,11 @@
 #include "SurfaceTrackerAdapter.h"
 
+#include "vtkIdList.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkSurfaceTracker.h"
 
 namespace surftrack
@@ -34,6 +39,31 @@ void SMPFor(std::size_t n, const std::function<void(std::size_t, std::size_t)>& 
   vtkSMPTools::For(0, static_cast<vtkIdType>(n), [&](vtkIdType begin, vtkIdType end) {
     body(static_cast<std::size_t>(begin), static_cast<std::size_t>(end));
   });
+}
+
+PointQuery LocatorSearch(const std::vector<Vec3>& points)
+{
+  auto cloud = vtkSmartPointer<vtkPoints>::New();
+  cloud->SetDataTypeToDouble();
+  cloud->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    cloud->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+  }
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(cloud);
+  auto locator = vtkSmartPointer<vtkStaticPointLocator>::New();
+  locator->SetDataSet(data);
+  locator->BuildLocator();
+  auto found = vtkSmartPointer<vtkIdList>::New();
+  return [data, locator, found](const Vec3& x, double radius, std::vector<int>& ids) {
+    locator->FindPointsWithinRadius(radius, x.data(), found);
+    ids.resize(found->GetNumberOfIds());
+    for (vtkIdType k = 0; k < found->GetNumberOfIds(); ++k)
+    {
+      ids[k] = static_cast<int>(found->GetId(k));
+    }
+  };
 }
 }
 }

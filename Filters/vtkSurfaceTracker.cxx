@@ -25,7 +25,6 @@
 
 #include "MeshTracker.h"
 #include "SurfaceTrackerAdapter.h"
-#include "SurfaceTrackerNeighbourhoods.h"
 
 #include <algorithm>
 #include <cmath>
@@ -626,13 +625,8 @@ int vtkSurfaceTracker::RequestData(
                            "as given (Status DEGENERATE)");
       }
     }
-    in.Tracker.SetMesh(std::move(points), std::move(triangles));
-    in.Tracker.ProjectOntoSurface(frame, options, SMPFor);
-    if (options.velocity.method == surftrack::VelocityMethod::RigidCompletion)
-    {
-      in.Tracker.SetNeighbourhoods(surftrack::MaterialNeighbourhoods(
-        in.Tracker.Points(), options.rigid.neighbourhoodRadius * in.Tracker.LengthScale()));
-    }
+    in.Tracker.Start(frame, std::move(points), std::move(triangles), options, SMPFor,
+      surftrack::adapter::LocatorSearch);
     in.Frame = std::move(frame);
     in.Stopped = false;
     this->CachedIndex = in.RequestedIndex;
@@ -662,7 +656,7 @@ int vtkSurfaceTracker::RequestData(
     }
     else
     {
-      in.Tracker.Step(in.Frame, frame, dt, options, SMPFor);
+      in.Tracker.Step(in.Frame, frame, dt, SMPFor);
       in.Frame = std::move(frame);
       this->CachedIndex = in.RequestedIndex;
       in.TrackedTime = in.TimeOf(this->CachedIndex);
@@ -698,27 +692,16 @@ int vtkSurfaceTracker::RequestData(
 
   const auto& V = in.Tracker.Velocity();
   const auto& S = in.Tracker.Status();
-  const GridField& field = in.Frame;
-  const double iso = this->IsoValue;
+  std::vector<double> normalSpeed, surfaceDistance;
+  in.Tracker.SurfaceMeasures(in.Frame, normalSpeed, surfaceDistance, SMPFor);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    surftrack::Jet jet;
     for (vtkIdType i = begin; i < end; ++i)
     {
-      double nspeed = 0.0, dist = 0.0;
-      if (field.Evaluate(X[i], 1, jet))
-      {
-        const double gnorm = jet.g.norm();
-        if (gnorm > 0.0 && std::isfinite(gnorm) && std::isfinite(jet.f))
-        {
-          nspeed = -V[i].dot(jet.g) / gnorm; // outward = -grad f / |grad f|
-          dist = (jet.f - iso) / gnorm;
-        }
-      }
       const Vec3 d = X[i].allFinite() ? Vec3(X[i] - in.InputPoints[i]) : Vec3::Zero();
       arrays.Velocity->SetTypedTuple(i, V[i].data());
       arrays.Displacement->SetTypedTuple(i, d.data());
-      arrays.NormalSpeed->SetValue(i, nspeed);
-      arrays.SurfaceDistance->SetValue(i, dist);
+      arrays.NormalSpeed->SetValue(i, normalSpeed[i]);
+      arrays.SurfaceDistance->SetValue(i, surfaceDistance[i]);
       arrays.Residual->SetValue(i, in.Tracker.Residual()[i]);
       arrays.Determinacy->SetValue(i, in.Tracker.Determinacy()[i]);
       arrays.FairingDisplacement->SetValue(i, in.Tracker.FairingDisplacement()[i]);

@@ -1,7 +1,6 @@
 #include "BenchmarkMeasures.h"
 
 #include "SurfaceTrackerAdapter.h"
-#include "SurfaceTrackerNeighbourhoods.h"
 #include "vtkSurfaceTracker.h"
 
 #include "vtkFlyingEdges3D.h"
@@ -31,7 +30,6 @@ using surftrack::MeshTracker;
 using surftrack::TrackerOptions;
 using surftrack::Vec3;
 using surftrack::VelocityMethod;
-using surftrack::VertexStatus;
 using surftrack::adapter::SMPFor;
 using Clock = std::chrono::steady_clock;
 
@@ -141,36 +139,26 @@ const char* MethodName(VelocityMethod method)
 }
 
 MeshTracker StartTracker(const GridField& frame0, const std::vector<Vec3>& points,
-  const std::vector<std::array<int, 3>>& triangles, bool rigid)
+  const std::vector<std::array<int, 3>>& triangles, const TrackerOptions& options)
 {
   MeshTracker tracker;
-  tracker.SetMesh(points, triangles);
-  const TrackerOptions options = DefaultOptions(VelocityMethod::CurvatureInvariance, 10);
-  tracker.ProjectOntoSurface(frame0, options, SMPFor);
-  if (rigid)
-  {
-    tracker.SetNeighbourhoods(surftrack::MaterialNeighbourhoods(
-      tracker.Points(), options.rigid.neighbourhoodRadius * tracker.LengthScale()));
-  }
+  tracker.Start(frame0, points, triangles, options, SMPFor, surftrack::adapter::LocatorSearch);
   return tracker;
 }
 
-TrackRun Track(const MeshTracker& start, const Frames& frames, const TrackerOptions& options,
-  int warmup, int steps, int threads)
+TrackRun Track(const MeshTracker& start, const Frames& frames, int warmup, int steps, int threads)
 {
   TrackRun run;
   MeshTracker tracker = start;
   double cpu = 0.0, wall = 0.0;
+  std::vector<double> derivatives, solve, projection, fairing;
   for (int k = 0; k < warmup + steps; ++k)
   {
-    if (k == warmup)
-    {
-      run.beforeFirstTimed = tracker;
-    }
     const double dt = frames.times[k + 1] - frames.times[k];
+    surftrack::StepTimings phases;
     const double c0 = ProcessCpuMs();
     const Clock::time_point t0 = Clock::now();
-    tracker.Step(frames.fields[k], frames.fields[k + 1], dt, options, SMPFor);
+    tracker.Step(frames.fields[k], frames.fields[k + 1], dt, SMPFor, &phases);
     const Clock::time_point t1 = Clock::now();
     const double c1 = ProcessCpuMs();
     if (k >= warmup)
@@ -178,139 +166,19 @@ TrackRun Track(const MeshTracker& start, const Frames& frames, const TrackerOpti
       run.stepMs.push_back(Ms(t0, t1));
       cpu += c1 - c0;
       wall += Ms(t0, t1);
+      derivatives.push_back(phases.derivatives);
+      solve.push_back(phases.solve);
+      projection.push_back(phases.projection);
+      fairing.push_back(phases.fairing);
     }
   }
   run.cpuShare = cpu / (wall * threads);
+  run.phases.derivatives = Median(derivatives);
+  run.phases.solve = Median(solve);
+  run.phases.projection = Median(projection);
+  run.phases.fairing = Median(fairing);
   run.points = tracker.Points();
   return run;
-}
-
-PhaseTimes SplitPhases(const MeshTracker& state, const Frames& frames, int step,
-  const TrackerOptions& options, int repetitions)
-{
-  using surftrack::FieldSample;
-  using surftrack::VelocityResult;
-  const GridField& f0 = frames.fields[step];
-  const GridField& f1 = frames.fields[step + 1];
-  const double dt = frames.times[step + 1] - frames.times[step];
-  const std::vector<Vec3>& X = state.Points();
-  const std::vector<VertexStatus>& status = state.Status();
-  const size_t n = X.size();
-  const surftrack::VelocityOptions& velocity = options.velocity;
-  const double length = state.LengthScale();
-  const bool rigid = velocity.method == VelocityMethod::RigidCompletion;
-  // MeshTracker.cxx's projection settings: steps of at most 4 cells, tolerance 1e-9 cells.
-  const double maxStep = 4.0 * f1.MeanSpacing();
-  const double tolerance = std::min(1e-9, 1e-9 * f1.MeanSpacing());
-  const surftrack::ProjectionLimits fairing = { options.fairing.projectionIterations, tolerance,
-    maxStep };
-
-  std::vector<FieldSample> samples(n);
-  std::vector<char> sampled(n);
-  auto sample = [&](double a, const std::vector<Vec3>& P) {
-    SMPFor(n, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
-      {
-        sampled[i] = status[i] != VertexStatus::OutsideGrid &&
-          MeshTracker::Sample(f0, f1, dt, a, P[i], samples[i]);
-      }
-    });
-  };
-  auto solve = [&](const std::vector<Vec3>& P, std::vector<VelocityResult>& results) {
-    results.assign(n, VelocityResult());
-    if (rigid)
-    {
-      std::vector<surftrack::RowBlock> rows(n);
-      SMPFor(n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i)
-        {
-          if (sampled[i])
-          {
-            rows[i] = surftrack::CompletionRows(samples[i], velocity, length);
-          }
-        }
-      });
-      surftrack::CompleteVelocities(
-        P, rows, state.GetNeighbourhoods(), options.rigid, results, SMPFor);
-      return;
-    }
-    SMPFor(n, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
-      {
-        if (sampled[i])
-        {
-          results[i] = surftrack::SolveVelocity(samples[i], velocity, length);
-        }
-      }
-    });
-  };
-
-  std::vector<double> derivatives, solves, projections, fairings;
-  std::vector<VelocityResult> r0, rh;
-  for (int rep = 0; rep < repetitions; ++rep)
-  {
-    const Clock::time_point t0 = Clock::now();
-    sample(0.0, X);
-    const Clock::time_point t1 = Clock::now();
-    solve(X, r0);
-    const Clock::time_point t2 = Clock::now();
-    std::vector<Vec3> xh = X;
-    for (size_t i = 0; i < n; ++i)
-    {
-      if (r0[i].valid)
-      {
-        xh[i] += 0.5 * dt * r0[i].v;
-      }
-    }
-    const Clock::time_point t3 = Clock::now();
-    sample(0.5, xh);
-    const Clock::time_point t4 = Clock::now();
-    solve(xh, rh);
-    const Clock::time_point t5 = Clock::now();
-    std::vector<Vec3> x1 = X;
-    std::vector<char> moving(n, 0);
-    SMPFor(n, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i)
-      {
-        if (status[i] == VertexStatus::OutsideGrid || !r0[i].valid || !rh[i].valid)
-        {
-          continue;
-        }
-        Vec3 x = X[i] + dt * rh[i].v;
-        const surftrack::ProjectionResult pr = surftrack::ProjectOntoLevelSet(
-          f1, 0.0, x, options.projection.iterations, tolerance, maxStep);
-        if (pr == surftrack::ProjectionResult::Converged ||
-          pr == surftrack::ProjectionResult::NotConverged)
-        {
-          x1[i] = x;
-          moving[i] = 1;
-        }
-      }
-    });
-    const Clock::time_point t6 = Clock::now();
-    std::vector<double> strength(n);
-    for (size_t i = 0; i < n; ++i)
-    {
-      strength[i] = moving[i] ? options.fairing.stiffness : 0.0;
-    }
-    const Clock::time_point t7 = Clock::now();
-    if (options.fairing.iterations > 0)
-    {
-      surftrack::FairMesh(
-        f1, 0.0, state.Rings(), strength, options.fairing.iterations, fairing, x1, SMPFor);
-    }
-    const Clock::time_point t8 = Clock::now();
-    derivatives.push_back(Ms(t0, t1) + Ms(t3, t4));
-    solves.push_back(Ms(t1, t2) + Ms(t4, t5));
-    projections.push_back(Ms(t5, t6));
-    fairings.push_back(Ms(t7, t8));
-  }
-  PhaseTimes p;
-  p.derivatives = Median(derivatives);
-  p.solve = Median(solves);
-  p.projection = Median(projections);
-  p.fairing = Median(fairings);
-  return p;
 }
 
 std::vector<double> TimeFlyingEdges(const Frames& frames, int first, int last)

@@ -2,18 +2,10 @@
 //
 // Every timing is wall-clock (std::chrono::steady_clock) around work whose inputs already exist:
 // the frames are sampled before (BenchmarkScenes.h), so a "step" is MeshTracker::Step alone,
-// through the core's ParallelFor on vtkSMPTools with the current backend.
-//
-// The core has no timing hooks, so the phases of a step are timed by calling the core's public
-// functions in the order MeshTracker::Step calls them, on the tracker's state before the step:
-//   derivatives  MeshTracker::Sample at both midpoint stages (4 GridField::Evaluate of order 3
-//                per vertex: two frames, two stages);
-//   solve        SolveVelocity at both stages (RigidCompletion: VelocityRows, FitRigidVelocities,
-//                then SolveVelocity, as MeshTracker::Velocities does);
-//   projection   x1 = x0 + dt vh and ProjectOntoLevelSet onto the next frame;
-//   fairing      FairMesh.
-// Their sum is compared with the measured Step (the rest is Step's own bookkeeping), and the
-// fairing share is cross-checked by Step with FairingIterations 10 minus Step with 0.
+// through the core's ParallelFor on vtkSMPTools with the current backend. The phases of each
+// step (derivatives, solve, projection, fairing: surftrack::StepTimings) are timed by Step itself;
+// their sum is compared with the measured Step (the rest is Step's own set-up), and the fairing
+// share is cross-checked by Step with FairingIterations 10 minus Step with 0.
 #ifndef SurfaceTracking_BenchmarkMeasures_h
 #define SurfaceTracking_BenchmarkMeasures_h
 
@@ -43,11 +35,11 @@ surftrack::TrackerOptions DefaultOptions(surftrack::VelocityMethod method, int f
 /// Short method names: normal, total, curvature, rigid.
 const char* MethodName(surftrack::VelocityMethod method);
 
-/// The tracker at frame 0: the mesh projected onto it and, for RigidCompletion, the material
-/// neighbourhoods (of vtkSurfaceTracker's default NeighbourhoodRadius).
+/// The tracker started on frame 0 as vtkSurfaceTracker starts it (the module's SMPFor and point
+/// locator search): the mesh projected onto it, and for RigidCompletion the neighbourhoods.
 surftrack::MeshTracker StartTracker(const surftrack::GridField& frame0,
   const std::vector<surftrack::Vec3>& points, const std::vector<std::array<int, 3>>& triangles,
-  bool rigid);
+  const surftrack::TrackerOptions& options);
 
 struct TrackRun
 {
@@ -55,25 +47,14 @@ struct TrackRun
   /// CPU time of the process over the timed steps / (their wall time * threads): about 1 when
   /// the run had its cores to itself, less when other work on the machine took them.
   double cpuShare = 0.0;
-  std::vector<surftrack::Vec3> points;     ///< the mesh after the last step
-  surftrack::MeshTracker beforeFirstTimed; ///< the state the first timed step started from
+  surftrack::StepTimings phases;       ///< each phase's median over the timed steps, ms
+  std::vector<surftrack::Vec3> points; ///< the mesh after the last step
 };
 
 /// warmup + steps steps from frame 0 (frames.fields.size() >= warmup + steps + 1), on
-/// `threads` threads.
-TrackRun Track(const surftrack::MeshTracker& start, const Frames& frames,
-  const surftrack::TrackerOptions& options, int warmup, int steps, int threads);
-
-struct PhaseTimes
-{
-  double derivatives = 0.0, solve = 0.0, projection = 0.0, fairing = 0.0; ///< ms
-  double Sum() const { return this->derivatives + this->solve + this->projection + this->fairing; }
-};
-
-/// The phases of the step from frame `step` to `step + 1`, starting at `state`; each the median
-/// over `repetitions`.
-PhaseTimes SplitPhases(const surftrack::MeshTracker& state, const Frames& frames, int step,
-  const surftrack::TrackerOptions& options, int repetitions);
+/// `threads` threads, with the options the tracker was started with.
+TrackRun Track(
+  const surftrack::MeshTracker& start, const Frames& frames, int warmup, int steps, int threads);
 
 /// vtkFlyingEdges3D (f = 0, no normals, gradients or scalars: what vtkSurfaceTracker asks for)
 /// on frames [first, last), ms each.

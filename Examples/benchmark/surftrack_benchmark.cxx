@@ -7,7 +7,7 @@
  *  - times vtkFlyingEdges3D on the timed frames (what users do today, every frame);
  *  - times MeshTracker::Step per velocity method (normal, total, curvature, rigid) with 10
  *    fairing iterations, and curvature with 0, as the median over the timed steps after warm-up;
- *  - splits each step into phases (BenchmarkMeasures.h says how);
+ *  - splits each step into phases (timed by MeshTracker::Step, BenchmarkMeasures.h);
  *  - compares the final mesh with the first backend's (thread-count identity);
  * and, on the last backend, the same run through vtkSurfaceTracker (the filter's own per-frame
  * cost on top of the step, and a check that the benchmark's core runs are the filter's).
@@ -70,8 +70,8 @@ Options:
   --steps N           timed steps per run (default 5; 3 above 40000 vertices or from 512^3;
                       quick 2)
   --warmup N          untimed steps before them (default 1)
-  --full-matrix       every method, and the phases, on every backend (default: above 10000
-                      vertices only curvature, without phases, on backends but the last)
+  --full-matrix       every method on every backend (default: above 10000 vertices
+                      only curvature on backends but the last)
   --fairing N         fairing iterations of every run, and no unfaired curvature run
                       (default 10, and curvature also with 0)
   --no-filter         skip the vtkSurfaceTracker runs (e.g. to profile MeshTracker::Step)
@@ -405,7 +405,6 @@ std::vector<Row> RunConfig(const Settings& settings, const std::string& name)
             << std::endl;
   AppendFrames(config, 1, warmup + steps, frames);
   const bool everywhere = settings.fullMatrix || points.size() <= (settings.quick ? 2000u : 10000u);
-  const int phaseRepetitions = settings.quick || points.size() > 40000 ? 1 : 3;
 
   std::map<std::string, surftrack::MeshTracker> starts;
   std::map<std::string, std::vector<surftrack::Vec3>> reference; // first backend's meshes
@@ -430,13 +429,12 @@ std::vector<Row> RunConfig(const Settings& settings, const std::string& name)
         continue;
       }
       const bool rigid = spec.method == VelocityMethod::RigidCompletion;
-      const std::string startKey = rigid ? "rigid" : "plain";
-      if (!starts.count(startKey))
+      if (!starts.count(spec.Label()))
       {
-        starts[startKey] = StartTracker(frames.fields[0], points, triangles, rigid);
+        starts[spec.Label()] = StartTracker(
+          frames.fields[0], points, triangles, DefaultOptions(spec.method, spec.fairing));
       }
-      const surftrack::TrackerOptions options = DefaultOptions(spec.method, spec.fairing);
-      const TrackRun run = Track(starts[startKey], frames, options, warmup, steps, backend.threads);
+      const TrackRun run = Track(starts[spec.Label()], frames, warmup, steps, backend.threads);
 
       Row r;
       r.config = name;
@@ -457,15 +455,10 @@ std::vector<Row> RunConfig(const Settings& settings, const std::string& name)
       r.trackerOverFe = r.msMedian / fe;
       r.framesMB = frames.MegaBytes();
       r.cpuShare = run.cpuShare;
-      if (last || everywhere)
-      {
-        const PhaseTimes p =
-          SplitPhases(run.beforeFirstTimed, frames, warmup, options, phaseRepetitions);
-        r.derivatives = p.derivatives;
-        r.solve = p.solve;
-        r.projection = p.projection;
-        r.fairingMs = p.fairing;
-      }
+      r.derivatives = run.phases.derivatives;
+      r.solve = run.phases.solve;
+      r.projection = run.phases.projection;
+      r.fairingMs = run.phases.fairing;
       auto ref = reference.find(spec.Label());
       if (ref == reference.end())
       {

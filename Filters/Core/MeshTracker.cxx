@@ -1,6 +1,7 @@
 #include "MeshTracker.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace surftrack
@@ -37,10 +38,99 @@ ProjectionLimits StepLimits(const GridField& f, int iterations)
 {
   return { iterations, std::min(1e-9, 1e-9 * f.MeanSpacing()), MaxProjectionStep(f) };
 }
+
+// Median radius of curvature over the tracked vertices where it is defined (inverse root mean
+// square of the principal curvatures, sqrt(2 H^2 - K)); without any, the grid's width.
+double MedianCurvatureRadius(const GridField& field, CurvatureFormula formula,
+  const std::vector<Vec3>& X, const std::vector<VertexStatus>& status)
+{
+  std::vector<double> radii;
+  radii.reserve(X.size());
+  Jet jet;
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    double K, H;
+    if (status[i] != VertexStatus::Tracked || !field.Evaluate(X[i], 2, jet))
+    {
+      continue;
+    }
+    Curvatures(jet.g, jet.H, formula, K, H);
+    const double kappa = std::sqrt(std::max(2.0 * H * H - K, 0.0));
+    if (kappa > 0.0 && std::isfinite(kappa))
+    {
+      radii.push_back(1.0 / kappa);
+    }
+  }
+  if (radii.empty())
+  {
+    return field.MeanSpacing() * field.Dimensions()[0];
+  }
+  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
+  return radii[radii.size() / 2];
 }
 
-void MeshTracker::SetMesh(std::vector<Vec3> points, std::vector<std::array<int, 3>> triangles)
+// The field's sample at x between two frames: the jet interpolated at a in [0,1], time
+// derivatives from the frame difference. False when x is outside the grid.
+bool Sample(
+  const GridField& f0, const GridField& f1, double dt, double a, const Vec3& x, FieldSample& s)
 {
+  // The third derivatives are interpolated, the lower ones also differenced: a frame whose
+  // weight is zero needs no third derivatives (they would enter only multiplied by 0).
+  Jet j0, j1;
+  if (!GridField::EvaluatePair(f0, f1, x, a == 1.0 ? 2 : 3, a == 0.0 ? 2 : 3, j0, j1))
+  {
+    return false;
+  }
+  const double b = 1.0 - a;
+  s.jet.f = b * j0.f + a * j1.f;
+  s.jet.g = b * j0.g + a * j1.g;
+  s.jet.H = b * j0.H + a * j1.H;
+  for (int k = 0; k < 10; ++k)
+  {
+    s.jet.third[k] = b * j0.third[k] + a * j1.third[k];
+  }
+  const double rate = 1.0 / dt;
+  s.ft = rate * (j1.f - j0.f);
+  s.gt = rate * (j1.g - j0.g);
+  s.Ht = rate * (j1.H - j0.H);
+  return true;
+}
+
+// Adds the wall-clock time since the last lap to one phase of the timings (none: does nothing).
+class PhaseClock
+{
+public:
+  explicit PhaseClock(StepTimings* timings)
+    : Timings(timings)
+  {
+    if (timings)
+    {
+      *timings = StepTimings();
+      this->Last = std::chrono::steady_clock::now();
+    }
+  }
+  void Lap(double StepTimings::*phase)
+  {
+    if (this->Timings)
+    {
+      const auto now = std::chrono::steady_clock::now();
+      this->Timings->*phase += std::chrono::duration<double, std::milli>(now - this->Last).count();
+      this->Last = now;
+    }
+  }
+
+private:
+  StepTimings* Timings;
+  std::chrono::steady_clock::time_point Last;
+};
+}
+
+void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
+  std::vector<std::array<int, 3>> triangles, const TrackerOptions& options,
+  const ParallelFor& parallelFor, const NeighbourSearch& search)
+{
+  this->Opt = options;
+  this->Search = search;
   this->X = std::move(points);
   this->Tris = std::move(triangles);
   const size_t n = this->X.size();
@@ -49,12 +139,7 @@ void MeshTracker::SetMesh(std::vector<Vec3> points, std::vector<std::array<int, 
   this->Det.assign(n, 0.0);
   this->FairDisp.assign(n, 0.0);
   this->Stat.assign(n, VertexStatus::Tracked);
-  this->Ring = BuildRings(this->X, this->Tris);
-}
 
-void MeshTracker::ProjectOntoSurface(
-  const GridField& field, const TrackerOptions& options, const ParallelFor& parallelFor)
-{
   const double iso = options.iso;
   const double maxStep = MaxProjectionStep(field);
   const double tol = 1e-9 * field.MeanSpacing();
@@ -85,103 +170,105 @@ void MeshTracker::ProjectOntoSurface(
       }
     }
   });
+  this->Length = MedianCurvatureRadius(field, options.velocity.formula, this->X, this->Stat);
+  this->DeriveConnectivity();
+}
+
+void MeshTracker::DeriveConnectivity()
+{
   this->Ring = BuildRings(this->X, this->Tris);
-
-  // Median radius of curvature over the vertices where it is defined.
-  std::vector<double> radii;
-  radii.reserve(this->X.size());
-  Jet jet;
-  for (size_t i = 0; i < this->X.size(); ++i)
+  this->Near = Neighbourhoods();
+  if (this->Opt.velocity.method == VelocityMethod::RigidCompletion)
   {
-    double K, H;
-    if (this->Stat[i] != VertexStatus::Tracked || !field.Evaluate(this->X[i], 2, jet))
-    {
-      continue;
-    }
-    Curvatures(jet.g, jet.H, options.velocity.formula, K, H);
-    const double kappa = std::sqrt(std::max(2.0 * H * H - K, 0.0));
-    if (kappa > 0.0 && std::isfinite(kappa))
-    {
-      radii.push_back(1.0 / kappa);
-    }
-  }
-  if (!radii.empty())
-  {
-    std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-    this->Length = radii[radii.size() / 2];
-  }
-  else
-  {
-    this->Length = field.MeanSpacing() * field.Dimensions()[0];
+    this->Near = MaterialNeighbourhoods(
+      this->X, this->Opt.rigid.neighbourhoodRadius * this->Length, this->Search);
   }
 }
 
-bool MeshTracker::Sample(
-  const GridField& f0, const GridField& f1, double dt, double a, const Vec3& x, FieldSample& s)
+void MeshTracker::Jets(const GridField& f0, const GridField& f1, double dt, double a,
+  const std::vector<Vec3>& P, const ParallelFor& parallelFor, std::vector<FieldSample>& samples,
+  std::vector<char>& sampled)
 {
-  // The third derivatives are interpolated, the lower ones also differenced: a frame whose
-  // weight is zero needs no third derivatives (they would enter only multiplied by 0).
-  Jet j0, j1;
-  if (!GridField::EvaluatePair(f0, f1, x, a == 1.0 ? 2 : 3, a == 0.0 ? 2 : 3, j0, j1))
-  {
-    return false;
-  }
-  const double b = 1.0 - a;
-  s.jet.f = b * j0.f + a * j1.f;
-  s.jet.g = b * j0.g + a * j1.g;
-  s.jet.H = b * j0.H + a * j1.H;
-  for (int k = 0; k < 10; ++k)
-  {
-    s.jet.third[k] = b * j0.third[k] + a * j1.third[k];
-  }
-  const double rate = 1.0 / dt;
-  s.ft = rate * (j1.f - j0.f);
-  s.gt = rate * (j1.g - j0.g);
-  s.Ht = rate * (j1.H - j0.H);
-  return true;
-}
-
-void MeshTracker::Velocities(const GridField& f0, const GridField& f1, double dt, double a,
-  const std::vector<Vec3>& P, const TrackerOptions& options, const ParallelFor& parallelFor,
-  std::vector<VelocityResult>& results)
-{
-  const VelocityOptions& velocity = options.velocity;
-  const bool complete = velocity.method == VelocityMethod::RigidCompletion;
-  results.assign(P.size(), VelocityResult());
-  // Rigid completion needs every vertex's rows before any vertex is solved.
-  std::vector<RowBlock> rows(complete ? P.size() : 0);
+  samples.resize(P.size());
+  sampled.assign(P.size(), 0);
   parallelFor(P.size(), [&](std::size_t begin, std::size_t end) {
-    FieldSample s;
     for (std::size_t i = begin; i < end; ++i)
     {
       if (this->Stat[i] == VertexStatus::OutsideGrid)
       {
         continue;
       }
-      if (!Sample(f0, f1, dt, a, P[i], s))
+      if (!Sample(f0, f1, dt, a, P[i], samples[i]))
       {
         this->Stat[i] = P[i].allFinite() ? VertexStatus::OutsideGrid : VertexStatus::Degenerate;
         continue;
       }
-      if (complete)
+      sampled[i] = 1;
+    }
+  });
+}
+
+void MeshTracker::Velocities(const std::vector<Vec3>& P, const std::vector<FieldSample>& samples,
+  const std::vector<char>& sampled, const ParallelFor& parallelFor,
+  std::vector<VelocityResult>& results) const
+{
+  const VelocityOptions& velocity = this->Opt.velocity;
+  if (velocity.method == VelocityMethod::RigidCompletion)
+  {
+    // Every vertex's rows are needed before any vertex is solved.
+    std::vector<RowBlock> rows(P.size());
+    parallelFor(P.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
       {
-        rows[i] = CompletionRows(s, velocity, this->Length);
+        if (sampled[i])
+        {
+          rows[i] = CompletionRows(samples[i], velocity, this->Length);
+        }
       }
-      else
+    });
+    CompleteVelocities(P, rows, this->Near, this->Opt.rigid, results, parallelFor);
+    return;
+  }
+  results.assign(P.size(), VelocityResult());
+  parallelFor(P.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      if (sampled[i])
       {
-        results[i] = SolveVelocity(s, velocity, this->Length);
+        results[i] = SolveVelocity(samples[i], velocity, this->Length);
       }
     }
   });
-  if (complete)
-  {
-    CompleteVelocities(P, rows, this->Near, options.rigid, results, parallelFor);
-  }
+}
+
+void MeshTracker::SurfaceMeasures(const GridField& field, std::vector<double>& normalSpeed,
+  std::vector<double>& surfaceDistance, const ParallelFor& parallelFor) const
+{
+  normalSpeed.assign(this->X.size(), 0.0);
+  surfaceDistance.assign(this->X.size(), 0.0);
+  parallelFor(this->X.size(), [&](std::size_t begin, std::size_t end) {
+    Jet jet;
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      if (!field.Evaluate(this->X[i], 1, jet))
+      {
+        continue;
+      }
+      const double gnorm = jet.g.norm();
+      if (gnorm > 0.0 && std::isfinite(gnorm) && std::isfinite(jet.f))
+      {
+        normalSpeed[i] = -this->V[i].dot(jet.g) / gnorm; // outward = -grad f / |grad f|
+        surfaceDistance[i] = (jet.f - this->Opt.iso) / gnorm;
+      }
+    }
+  });
 }
 
 void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
-  const TrackerOptions& options, const ParallelFor& parallelFor)
+  const ParallelFor& parallelFor, StepTimings* timings)
 {
+  PhaseClock clock(timings);
+  const TrackerOptions& options = this->Opt;
   const double iso = options.iso;
   const ProjectionLimits limits = StepLimits(f1, options.projection.iterations);
   const double maxStep = limits.maxStep;
@@ -225,8 +312,15 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
       }
     }
   });
+  clock.Lap(&StepTimings::projection);
+
+  std::vector<FieldSample> samples;
+  std::vector<char> sampled;
   std::vector<VelocityResult> r0, rh;
-  this->Velocities(f0, f1, dt, 0.0, this->X, options, parallelFor, r0);
+  this->Jets(f0, f1, dt, 0.0, this->X, parallelFor, samples, sampled);
+  clock.Lap(&StepTimings::derivatives);
+  this->Velocities(this->X, samples, sampled, parallelFor, r0);
+  clock.Lap(&StepTimings::solve);
   std::vector<Vec3> xh(this->X);
   for (size_t i = 0; i < n; ++i)
   {
@@ -243,7 +337,11 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
       this->Stat[i] = VertexStatus::Degenerate;
     }
   }
-  this->Velocities(f0, f1, dt, 0.5, xh, options, parallelFor, rh);
+  clock.Lap(&StepTimings::projection);
+  this->Jets(f0, f1, dt, 0.5, xh, parallelFor, samples, sampled);
+  clock.Lap(&StepTimings::derivatives);
+  this->Velocities(xh, samples, sampled, parallelFor, rh);
+  clock.Lap(&StepTimings::solve);
 
   parallelFor(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
@@ -277,6 +375,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
       this->Stat[i] = (rh[i].rank == 3) ? VertexStatus::Tracked : VertexStatus::Undetermined;
     }
   });
+  clock.Lap(&StepTimings::projection);
 
   const FairingOptions& fairing = options.fairing;
   if (fairing.iterations <= 0 || !(fairing.stiffness > 0.0))
@@ -300,5 +399,6 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   {
     this->FairDisp[i] = this->X[i].allFinite() ? (this->X[i] - before[i]).norm() : 0.0;
   }
+  clock.Lap(&StepTimings::fairing);
 }
 }

@@ -34,32 +34,42 @@ enum class VertexStatus : std::uint8_t
   Undetermined = 3 ///< moved, but part of the tangential velocity was not determined
 };
 
+/// Wall-clock time of the phases of one Step(), ms (for benchmarks; Step fills it when given one).
+struct StepTimings
+{
+  double derivatives = 0.0; ///< the field's jets at the vertices, at both midpoint stages
+  double solve = 0.0;       ///< the rows and their solve (rigid completion: with the fit)
+  double projection = 0.0;  ///< moving the vertices: the half step, the step and their
+                            ///< projections (stopped vertices onto f0, the step onto f1)
+  double fairing = 0.0;     ///< FairMesh and the fairing displacements
+  double Sum() const { return this->derivatives + this->solve + this->projection + this->fairing; }
+};
+
 class MeshTracker
 {
 public:
-  /// Set the mesh: #V points and #F triangles (indices in [0, #V)). Resets all state; the
-  /// rest lengths for fairing are taken at the next ProjectOntoSurface().
-  void SetMesh(std::vector<Vec3> points, std::vector<std::array<int, 3>> triangles);
+  /// Start tracking a mesh of #V points and #F triangles (indices in [0, #V)) on the first frame:
+  /// move every vertex onto f = options.iso (Newton), flag failures, take the median radius of
+  /// curvature of the projected mesh (inverse root mean square of the principal curvatures) as
+  /// the length that scales the velocity rows, and derive the connectivity from the projected
+  /// mesh: the one-ring fairing springs with their rest lengths and, for rigid completion, the
+  /// material neighbourhoods of radius options.rigid.neighbourhoodRadius * LengthScale(), found
+  /// with `search`. Resets all state; the options hold for every later Step().
+  void Start(const GridField& field, std::vector<Vec3> points,
+    std::vector<std::array<int, 3>> triangles, const TrackerOptions& options,
+    const ParallelFor& parallelFor = SerialFor, const NeighbourSearch& search = ExhaustiveSearch);
 
-  /// Move every vertex onto f = iso (Newton), flag failures, take the edge lengths of the
-  /// projected mesh as the fairing rest lengths, and its median radius of curvature (inverse
-  /// root mean square of the principal curvatures) as the length that scales the velocity rows.
-  void ProjectOntoSurface(const GridField& field, const TrackerOptions& options,
-    const ParallelFor& parallelFor = SerialFor);
+  /// Advance from f0 (time t0) to f1 (t0 + dt), dt > 0, the two grids of equal geometry. With
+  /// `timings`, the phases are timed into it (their sum is the whole step but its set-up).
+  void Step(const GridField& f0, const GridField& f1, double dt,
+    const ParallelFor& parallelFor = SerialFor, StepTimings* timings = nullptr);
 
-  /// RigidCompletion: the fit samples around each vertex (built by the caller from the projected
-  /// mesh, e.g. with a point locator; material neighbourhoods, kept for the whole run).
-  void SetNeighbourhoods(Neighbourhoods neighbourhoods) { this->Near = std::move(neighbourhoods); }
-  const Neighbourhoods& GetNeighbourhoods() const { return this->Near; }
-
-  /// Advance from f0 (time t0) to f1 (t0 + dt), dt > 0, the two grids of equal geometry.
-  void Step(const GridField& f0, const GridField& f1, double dt, const TrackerOptions& options,
-    const ParallelFor& parallelFor = SerialFor);
-
-  /// The field's sample at x between two frames: the jet interpolated at a in [0,1], time
-  /// derivatives from the frame difference. False when x is outside the grid.
-  static bool Sample(const GridField& f0, const GridField& f1, double dt, double a, const Vec3& x,
-    FieldSample& sample);
+  /// At each point, on `field` (the frame of the last Start() or Step()): the speed along the
+  /// outward normal -grad f / |grad f| (L/T; outward for fields larger inside, as metaballs) and
+  /// the first-order distance (f - iso) / |grad f| to the surface (L); 0 where the gradient is
+  /// zero or a value is not finite, or the point is outside the grid. #V each.
+  void SurfaceMeasures(const GridField& field, std::vector<double>& normalSpeed,
+    std::vector<double>& surfaceDistance, const ParallelFor& parallelFor = SerialFor) const;
 
   ///@{ Per-vertex state (#V each).
   const std::vector<Vec3>& Points() const { return this->X; }
@@ -69,23 +79,36 @@ public:
   const std::vector<double>& FairingDisplacement() const { return this->FairDisp; }
   const std::vector<VertexStatus>& Status() const { return this->Stat; }
   ///@}
-  const std::vector<std::array<int, 3>>& Triangles() const { return this->Tris; }
-  const MeshRings& Rings() const { return this->Ring; }
-  /// The row-scaling length (see Velocity.h), set by ProjectOntoSurface().
+  /// The options given to Start().
+  const TrackerOptions& Options() const { return this->Opt; }
+  /// The row-scaling length (see Velocity.h), measured by Start().
   double LengthScale() const { return this->Length; }
 
 private:
-  /// Velocities of all vertices at positions P, with the field interpolated at a in [0, 1];
-  /// flags vertices outside the grid or degenerate (those get an invalid result).
-  void Velocities(const GridField& f0, const GridField& f1, double dt, double a,
-    const std::vector<Vec3>& P, const TrackerOptions& options, const ParallelFor& parallelFor,
-    std::vector<VelocityResult>& results);
+  /// Everything that follows from the points and triangles: the rings (rest lengths: the current
+  /// edge lengths) and, for rigid completion, the neighbourhoods. A change of the mesh's
+  /// connectivity calls it again.
+  void DeriveConnectivity();
 
+  /// The field's samples at positions P (#V), interpolated at a in [0, 1] between the frames;
+  /// flags the vertices outside the grid or degenerate, which are not sampled (sampled[i] = 0).
+  void Jets(const GridField& f0, const GridField& f1, double dt, double a,
+    const std::vector<Vec3>& P, const ParallelFor& parallelFor, std::vector<FieldSample>& samples,
+    std::vector<char>& sampled);
+  /// The velocities at the sampled vertices (the others get an invalid result).
+  void Velocities(const std::vector<Vec3>& P, const std::vector<FieldSample>& samples,
+    const std::vector<char>& sampled, const ParallelFor& parallelFor,
+    std::vector<VelocityResult>& results) const;
+
+  TrackerOptions Opt;
+  NeighbourSearch Search = ExhaustiveSearch;
+  double Length = 1.0;
+  // The mesh and what follows from it.
   std::vector<Vec3> X;
-  Neighbourhoods Near;
   std::vector<std::array<int, 3>> Tris;
   MeshRings Ring;
-  double Length = 1.0;
+  Neighbourhoods Near;
+  // The state of each vertex after the last step.
   std::vector<Vec3> V;
   std::vector<double> Res, Det, FairDisp;
   std::vector<VertexStatus> Stat;

@@ -34,6 +34,71 @@ RowBlock CompletionRows(const FieldSample& s, const VelocityOptions& options, do
   return rows;
 }
 
+PointQuery ExhaustiveSearch(const std::vector<Vec3>& points)
+{
+  return [points](const Vec3& x, double radius, std::vector<int>& ids) {
+    ids.clear();
+    for (size_t j = 0; j < points.size(); ++j)
+    {
+      if ((points[j] - x).squaredNorm() <= radius * radius)
+      {
+        ids.push_back(static_cast<int>(j));
+      }
+    }
+  };
+}
+
+Neighbourhoods MaterialNeighbourhoods(
+  const std::vector<Vec3>& X, double radius, const NeighbourSearch& search)
+{
+  std::vector<int> finite; // indices into X of the points searched
+  std::vector<Vec3> points;
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    if (X[i].allFinite())
+    {
+      finite.push_back(static_cast<int>(i));
+      points.push_back(X[i]);
+    }
+  }
+  std::vector<std::vector<int>> candidates(X.size());
+  if (points.empty())
+  {
+    return MakeNeighbourhoods(X, candidates, radius);
+  }
+  std::vector<int> ids;
+  std::vector<char> covered(points.size(), 0);
+  std::vector<int> sampleIds; // indices into X
+  std::vector<Vec3> samples;
+  const PointQuery nearPoints = search(points);
+  for (size_t k = 0; k < points.size(); ++k)
+  {
+    if (covered[k])
+    {
+      continue;
+    }
+    sampleIds.push_back(finite[k]);
+    samples.push_back(points[k]);
+    nearPoints(points[k], 0.25 * radius, ids);
+    for (int id : ids)
+    {
+      covered[id] = 1;
+    }
+  }
+  const PointQuery nearSamples = search(samples);
+  for (size_t k = 0; k < points.size(); ++k)
+  {
+    nearSamples(points[k], radius, ids);
+    std::vector<int>& c = candidates[finite[k]];
+    c.reserve(ids.size());
+    for (int id : ids)
+    {
+      c.push_back(sampleIds[id]);
+    }
+  }
+  return MakeNeighbourhoods(X, candidates, radius);
+}
+
 Neighbourhoods MakeNeighbourhoods(
   const std::vector<Vec3>& X, const std::vector<std::vector<int>>& candidates, double radius)
 {

@@ -9,7 +9,7 @@
 // part where the blob is less symmetric. So:
 //  1. for each vertex i, fit one rigid velocity field u(x) = c + w x (x - x_i) to the rows of the
 //     fit samples j within radius R of x_i (samples: a subset of the vertices spread at about R/4,
-//     chosen by the caller), with smoothly decaying weights w_ij = (1 - |x_j - x_i|^2/R^2)^2:
+//     MaterialNeighbourhoods), with smoothly decaying weights w_ij = (1 - |x_j - x_i|^2/R^2)^2:
 //        minimise  sum_j w_ij |A_j (c + w x (x_j - x_i)) - b_j|^2,
 //     a 6x6 symmetric system in (rho w, c), rho the weighted RMS distance of the samples from
 //     x_i (so both blocks are velocities, and rotation is measured on the neighbourhood's own
@@ -33,10 +33,22 @@
 #include "Parallel.h"
 #include "Velocity.h"
 
+#include <functional>
 #include <vector>
 
 namespace surftrack
 {
+/// A radius query over a fixed set of points: ids(x, radius) gives the indices of the points
+/// within radius of x (distance <= radius), in any order.
+using PointQuery = std::function<void(const Vec3& x, double radius, std::vector<int>& ids)>;
+/// Builds a PointQuery over the points (all finite), e.g. a spatial index built once and queried
+/// many times: the VTK adapter passes one on vtkStaticPointLocator. The query is called from one
+/// thread only.
+using NeighbourSearch = std::function<PointQuery(const std::vector<Vec3>& points)>;
+
+/// A NeighbourSearch by brute force, O(#points) per query: for tests and small meshes.
+PointQuery ExhaustiveSearch(const std::vector<Vec3>& points);
+
 /// For each vertex i, the fit samples j near it and their weights: samples[offsets[i] ..
 /// offsets[i+1]) with weights alongside.
 struct Neighbourhoods
@@ -47,6 +59,14 @@ struct Neighbourhoods
   double radius = 0.0; ///< R, length units
   bool Empty() const { return this->samples.empty(); }
 };
+
+/// The material neighbourhoods of the points X (#V; non-finite points are neither samples nor
+/// fitted, their neighbourhoods are empty): fit samples spread at about radius/4 (greedy, in
+/// index order: a point becomes a sample unless one lies within radius/4 of it), then for every
+/// point the samples within radius, weighted by MakeNeighbourhoods(). Two searches, one over X
+/// and one over the samples, each queried once per point.
+Neighbourhoods MaterialNeighbourhoods(
+  const std::vector<Vec3>& X, double radius, const NeighbourSearch& search);
 
 /// Neighbourhoods from candidate lists (for each vertex, the sample ids within radius of it, in
 /// any order; computed by the caller, e.g. with a point locator), weighted by distance.

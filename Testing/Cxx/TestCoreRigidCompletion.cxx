@@ -8,6 +8,7 @@
 
 #include "CoreTestUtilities.h"
 
+#include <algorithm>
 #include <random>
 
 using namespace surftrack;
@@ -30,14 +31,13 @@ std::vector<Vec3> SpherePoints(int n, const Vec3& centre, double r)
   return X;
 }
 
-// Every point is its own sample candidate within the radius (brute force, small n).
+// Every point is a sample of the neighbourhoods of the points within the radius.
 Neighbourhoods AllWithin(const std::vector<Vec3>& X, double radius)
 {
+  const PointQuery near = ExhaustiveSearch(X);
   std::vector<std::vector<int>> cand(X.size());
   for (size_t i = 0; i < X.size(); ++i)
-    for (size_t j = 0; j < X.size(); ++j)
-      if ((X[i] - X[j]).norm() < radius)
-        cand[i].push_back(static_cast<int>(j));
+    near(X[i], radius, cand[i]);
   return MakeNeighbourhoods(X, cand, radius);
 }
 
@@ -68,10 +68,63 @@ void TestTranslatingSphere()
   std::printf("translating sphere: fitted rigid velocity error %.2e (relative)\n", worst);
   CheckSmall(worst, 1e-6, "translation of a sphere recovered from its neighbourhood");
 }
+
+void TestMaterialNeighbourhoods()
+{
+  // The fit samples cover every point within R/4 and lie more than R/4 apart (greedy in index
+  // order); each neighbourhood holds exactly the samples within R, weighted (1 - d^2/R^2)^2; a
+  // non-finite point is neither a sample nor fitted.
+  std::vector<Vec3> X = SpherePoints(600, Vec3(0.1, 0.2, -0.3), 0.8);
+  X[17] = Vec3(NAN, 0.0, 0.0);
+  const double R = 0.5;
+  const Neighbourhoods nb = MaterialNeighbourhoods(X, R, ExhaustiveSearch);
+  std::vector<char> isSample(X.size(), 0);
+  for (int j : nb.samples)
+    isSample[j] = 1;
+  int uncovered = 0, crowded = 0, wrong = 0;
+  double weightError = 0.0;
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    if (!X[i].allFinite())
+    {
+      wrong += nb.offsets[i + 1] != nb.offsets[i] || isSample[i];
+      continue;
+    }
+    bool covered = false;
+    int within = 0;
+    for (size_t j = 0; j < X.size(); ++j)
+    {
+      const double d = (X[j] - X[i]).norm();
+      if (isSample[j] && d <= 0.25 * R)
+        covered = true;
+      if (isSample[i] && isSample[j] && j != i && d <= 0.25 * R)
+        ++crowded;
+      within += isSample[j] && d * d < R * R;
+    }
+    uncovered += !covered;
+    wrong += nb.offsets[i + 1] - nb.offsets[i] != within;
+    for (int e = nb.offsets[i]; e < nb.offsets[i + 1]; ++e)
+    {
+      const double q = (X[nb.samples[e]] - X[i]).squaredNorm() / (R * R);
+      weightError = std::max(weightError, std::abs(nb.weights[e] - (1 - q) * (1 - q)));
+    }
+  }
+  const int samples = static_cast<int>(std::count(isSample.begin(), isSample.end(), 1));
+  std::printf("material neighbourhoods: %d samples of %zu points, %d uncovered, %d too close, "
+              "%d wrong neighbourhoods, weight error %.1e\n",
+    samples, X.size(), uncovered, crowded, wrong, weightError);
+  Check(samples > 10 && samples < 300, "a subset of the points is sampled", samples, 300);
+  Check(uncovered == 0, "every point within R/4 of a sample", uncovered, 0);
+  Check(crowded == 0, "samples more than R/4 apart", crowded, 0);
+  Check(
+    wrong == 0, "neighbourhoods hold the samples within R, none for a non-finite point", wrong, 0);
+  CheckSmall(weightError, 1e-15, "weights (1 - d^2/R^2)^2");
+}
 }
 
 int main()
 {
   TestTranslatingSphere();
+  TestMaterialNeighbourhoods();
   return surftrack_test::Finish("TestCoreRigidCompletion");
 }

@@ -82,21 +82,10 @@ int main()
     std::vector<std::array<int, 3>> T;
     Sphere(Vec3(-0.2, 0, 0), 0.6, X, T);
     MeshTracker tracker;
-    tracker.SetMesh(X, T);
     TrackerOptions options;
     options.velocity.method = static_cast<VelocityMethod>(method);
-    tracker.ProjectOntoSurface(f0, options);
-    if (options.velocity.method == VelocityMethod::RigidCompletion)
-    {
-      const double radius = 1.5 * tracker.LengthScale();
-      std::vector<std::vector<int>> candidates(X.size());
-      for (size_t i = 0; i < X.size(); ++i)
-        for (size_t j = 0; j < X.size(); j += 4)
-          if ((tracker.Points()[i] - tracker.Points()[j]).norm() < radius)
-            candidates[i].push_back(static_cast<int>(j));
-      tracker.SetNeighbourhoods(MakeNeighbourhoods(tracker.Points(), candidates, radius));
-    }
-    tracker.Step(f0, f1, 0.1, options);
+    tracker.Start(f0, X, T, options);
+    tracker.Step(f0, f1, 0.1);
     double dx = 0.0;
     for (size_t i = 0; i < X.size(); ++i)
     {
