@@ -18,8 +18,10 @@ vtk_module_add_module(SurfaceTracking::Filters
     vtkSurfaceTracker
   SOURCES
     SurfaceTrackerAdapter.cxx
+    SurfaceTrackerInput.cxx
   PRIVATE_HEADERS
-    SurfaceTrackerAdapter.h)
+    SurfaceTrackerAdapter.h
+    SurfaceTrackerInput.h)
 vtk_module_sources(SurfaceTracking::Filters PRIVATE $<TARGET_OBJECTS:SurfaceTrackingCore>)
 vtk_module_include(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 vtk_module_link(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:Eigen3::Eigen>")

@@ -1,17 +1,12 @@
 #include "vtkSurfaceTracker.h"
 
-#include "vtkArrayDispatch.h"
-#include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkCleanPolyData.h"
-#include "vtkDataArrayRange.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMatrix3x3.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -19,12 +14,11 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkTriangleFilter.h"
-#include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
 
 #include "MeshTracker.h"
 #include "SurfaceTrackerAdapter.h"
+#include "SurfaceTrackerInput.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,28 +51,6 @@ static_assert(Same(vtkSurfaceTracker::TRACKED, surftrack::VertexStatus::Tracked)
     Same(vtkSurfaceTracker::UNDETERMINED, surftrack::VertexStatus::Undetermined),
   "vtkSurfaceTracker::VertexStatus must match surftrack::VertexStatus");
 
-// Copies component 0 of any numeric array into doubles; counts non-finite values.
-struct CopyToDouble
-{
-  std::vector<double>& Out;
-  vtkIdType NonFinite = 0;
-  template <typename ArrayT>
-  void operator()(ArrayT* array)
-  {
-    const auto range = vtk::DataArrayTupleRange(array);
-    this->Out.resize(range.size());
-    vtkIdType bad = 0;
-    vtkIdType i = 0;
-    for (const auto tuple : range)
-    {
-      const double v = static_cast<double>(tuple[0]);
-      bad += std::isfinite(v) ? 0 : 1;
-      this->Out[i++] = v;
-    }
-    this->NonFinite = bad;
-  }
-};
-
 // Largest algorithm modification time upstream of (and including) alg.
 vtkMTimeType UpstreamMTime(vtkAlgorithm* alg)
 {
@@ -108,6 +80,7 @@ struct vtkSurfaceTracker::Internals
   vtkMTimeType CacheKey = 0;
 
   GridField Frame;                        // the field at CachedIndex
+  GridField Next;                         // the field of this pass (RequestedIndex)
   surftrack::MeshTracker Tracker;         // the mesh at CachedIndex
   vtkSmartPointer<vtkPolyData> Structure; // initial mesh: cells and input arrays
   std::vector<Vec3> InputPoints;          // positions as given, for Displacement
@@ -286,141 +259,6 @@ int vtkSurfaceTracker::RequestUpdateExtent(
 //------------------------------------------------------------------------------
 namespace
 {
-// The field of one frame, or an empty field with an error message.
-GridField FrameField(
-  vtkImageData* image, vtkDataArray* scalars, std::string& error, vtkIdType& nonFinite)
-{
-  nonFinite = 0;
-  if (!image || !scalars)
-  {
-    error = "the field input has no point scalars to track (set the array with "
-            "SetInputArrayToProcess, or make one active)";
-    return {};
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    error = std::string("the field array '") + (scalars->GetName() ? scalars->GetName() : "") +
-      "' has " + std::to_string(scalars->GetNumberOfComponents()) + " components; it needs 1";
-    return {};
-  }
-  vtkMatrix3x3* dir = image->GetDirectionMatrix();
-  if (dir && !dir->IsIdentity())
-  {
-    error = "oriented images (non-identity direction matrix) are not supported";
-    return {};
-  }
-  int dims[3];
-  image->GetDimensions(dims);
-  for (int a = 0; a < 3; ++a)
-  {
-    if (dims[a] < surftrack::StencilSize)
-    {
-      error = "the field grid needs at least 6 points along each axis";
-      return {};
-    }
-  }
-  if (scalars->GetNumberOfTuples() != image->GetNumberOfPoints())
-  {
-    error = std::string("the field array '") + (scalars->GetName() ? scalars->GetName() : "") +
-      "' has " + std::to_string(scalars->GetNumberOfTuples()) + " values for " +
-      std::to_string(image->GetNumberOfPoints()) + " grid points (point scalars are needed)";
-    return {};
-  }
-  std::vector<double> values;
-  CopyToDouble copy{ values };
-  if (!vtkArrayDispatch::Dispatch::Execute(scalars, copy))
-  {
-    copy(scalars);
-  }
-  nonFinite = copy.NonFinite;
-  double origin[3], spacing[3];
-  image->GetOrigin(origin);
-  image->GetSpacing(spacing);
-  const int* ext = image->GetExtent();
-  Vec3 o(origin[0] + ext[0] * spacing[0], origin[1] + ext[2] * spacing[1],
-    origin[2] + ext[4] * spacing[2]);
-  if (!(spacing[0] > 0 && spacing[1] > 0 && spacing[2] > 0))
-  {
-    error = "the field grid needs positive spacing";
-    return {};
-  }
-  return GridField(
-    { dims[0], dims[1], dims[2] }, o, Vec3(spacing[0], spacing[1], spacing[2]), std::move(values));
-}
-
-// Triangles of a polydata (after triangulation); false with a message if there are none.
-bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
-  std::vector<std::array<int, 3>>& triangles, vtkIdType& dropped)
-{
-  const vtkIdType np = mesh->GetNumberOfPoints();
-  points.resize(np);
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    double p[3];
-    mesh->GetPoint(i, p);
-    points[i] = Vec3(p[0], p[1], p[2]);
-  }
-  triangles.clear();
-  vtkCellArray* polys = mesh->GetPolys();
-  vtkIdType npts;
-  const vtkIdType* ids;
-  dropped = 0;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
-  {
-    if (npts != 3)
-    {
-      continue;
-    }
-    if (std::any_of(ids, ids + 3, [&](vtkIdType id) { return id < 0 || id >= np; }))
-    {
-      ++dropped;
-      continue;
-    }
-    triangles.push_back(
-      { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-  }
-  return !triangles.empty();
-}
-
-// The mesh without the triangles that use non-finite points, and without unused points.
-vtkSmartPointer<vtkPolyData> WithoutNonFinitePoints(vtkPolyData* mesh)
-{
-  const vtkIdType np = mesh->GetNumberOfPoints();
-  std::vector<bool> finite(np);
-  bool all = true;
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    double p[3];
-    mesh->GetPoint(i, p);
-    finite[i] = std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-    all = all && finite[i];
-  }
-  if (all)
-  {
-    return mesh;
-  }
-  vtkNew<vtkCellArray> kept;
-  vtkIdType npts;
-  const vtkIdType* ids;
-  vtkCellArray* polys = mesh->GetPolys();
-  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
-  {
-    if (std::all_of(ids, ids + npts, [&](vtkIdType id) { return finite[id]; }))
-    {
-      kept->InsertNextCell(npts, ids);
-    }
-  }
-  vtkNew<vtkPolyData> filtered;
-  filtered->SetPoints(mesh->GetPoints());
-  filtered->GetPointData()->PassData(mesh->GetPointData());
-  filtered->SetPolys(kept);
-  vtkNew<vtkCleanPolyData> clean; // drops the unused points, merges nothing
-  clean->SetInputData(filtered);
-  clean->PointMergingOff();
-  clean->Update();
-  return clean->GetOutput();
-}
-
 // Adds a double point array of n tuples.
 vtkDoubleArray* AddArray(vtkPointData* pd, const char* name, int components, vtkIdType n)
 {
@@ -507,8 +345,8 @@ int vtkSurfaceTracker::RequestData(
   vtkDataArray* scalars = image ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
   std::string error;
   vtkIdType nonFinite = 0;
-  GridField frame = FrameField(image, scalars, error, nonFinite);
-  if (frame.Empty())
+  in.Next = surftrack::adapter::FrameField(image, scalars, error, nonFinite);
+  if (in.Next.Empty())
   {
     return fail(error.empty() ? "no field input" : error);
   }
@@ -519,148 +357,18 @@ int vtkSurfaceTracker::RequestData(
                     << "; vertices whose stencil touches them stop (Status DEGENERATE)");
   }
 
-  const surftrack::TrackerOptions options = surftrack::adapter::MakeOptions(this);
-
   if (this->CachedIndex < 0)
   {
-    // Start: the initial mesh, projected onto the surface of the start frame.
-    vtkSmartPointer<vtkPolyData> mesh;
-    if (surface)
+    if (!this->StartTracking(image, scalars, surface))
     {
-      if (surface->GetNumberOfPoints() == 0 || surface->GetNumberOfCells() == 0)
-      {
-        vtkWarningMacro("the surface input is empty: the output is empty");
-        finish();
-        EmptyOutput(output, surface);
-        return 1;
-      }
-      const bool polygons =
-        surface->GetNumberOfPolys() > 0 && surface->GetPolys()->IsHomogeneous() != 3;
-      const bool onlyTriangles = surface->GetNumberOfVerts() == 0 &&
-        surface->GetNumberOfLines() == 0 && surface->GetNumberOfStrips() == 0 && !polygons;
-      if (onlyTriangles)
-      {
-        mesh = surface;
-      }
-      else
-      {
-        if (surface->GetNumberOfVerts() || surface->GetNumberOfLines())
-        {
-          vtkWarningMacro("the surface input has vertex or line cells: they are dropped");
-        }
-        if (surface->GetNumberOfStrips() || polygons)
-        {
-          vtkWarningMacro("the surface input has polygons or strips: they are triangulated");
-        }
-        vtkNew<vtkTriangleFilter> tri;
-        tri->SetInputData(surface);
-        tri->PassVertsOff();
-        tri->PassLinesOff();
-        tri->Update();
-        mesh = tri->GetOutput();
-      }
-    }
-    else
-    {
-      vtkNew<vtkImageData> copy;
-      copy->ShallowCopy(image);
-      vtkNew<vtkFlyingEdges3D> contour;
-      contour->SetInputData(copy);
-      contour->SetInputArrayToProcess(
-        0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, scalars->GetName());
-      contour->SetValue(0, this->IsoValue);
-      contour->ComputeNormalsOff();
-      contour->ComputeGradientsOff();
-      contour->ComputeScalarsOff();
-      contour->Update();
-      mesh = WithoutNonFinitePoints(contour->GetOutput());
-      if (mesh->GetNumberOfPoints() != contour->GetOutput()->GetNumberOfPoints())
-      {
-        vtkWarningMacro("the contour of the first frame crosses non-finite field values: its "
-                        "triangles there are dropped");
-      }
-    }
-    std::vector<Vec3> points;
-    std::vector<std::array<int, 3>> triangles;
-    vtkIdType dropped = 0;
-    const bool hasTriangles = TriangleMesh(mesh, points, triangles, dropped);
-    if (dropped > 0)
-    {
-      vtkWarningMacro(<< dropped
-                      << " triangles of the surface input refer to points that do not "
-                         "exist: they are ignored");
-    }
-    if (!hasTriangles)
-    {
-      vtkWarningMacro(<< (surface ? "the surface input has no triangles"
-                                  : "the first frame has no surface at the iso value")
-                      << ": the output is empty");
       finish();
       EmptyOutput(output, surface);
       return 1;
     }
-    in.Structure = vtkSmartPointer<vtkPolyData>::New();
-    in.Structure->CopyStructure(mesh);
-    in.Structure->GetPointData()->PassData(mesh->GetPointData());
-    in.Structure->GetCellData()->PassData(mesh->GetCellData());
-    in.InputPoints = points;
-    const auto nonFinitePoints =
-      std::count_if(points.begin(), points.end(), [](const Vec3& x) { return !x.allFinite(); });
-    if (nonFinitePoints > 0)
-    {
-      vtkWarningMacro(<< nonFinitePoints
-                      << " points of the surface input have non-finite "
-                         "coordinates: they stay as given (Status DEGENERATE)");
-    }
-    if (surface)
-    {
-      double range[2];
-      scalars->GetFiniteRange(range, 0);
-      if (!(this->IsoValue >= range[0] && this->IsoValue <= range[1]))
-      {
-        vtkWarningMacro(<< "the iso value " << this->IsoValue << " is outside the range ["
-                        << range[0] << ", " << range[1] << "] of the field at time "
-                        << in.TimeOf(in.RequestedIndex)
-                        << ": there is no surface to track; vertices that cannot reach one stay "
-                           "as given (Status DEGENERATE)");
-      }
-    }
-    in.Tracker.Start(frame, std::move(points), std::move(triangles), options, SMPFor,
-      surftrack::adapter::LocatorSearch);
-    in.Frame = std::move(frame);
-    in.Stopped = false;
-    this->CachedIndex = in.RequestedIndex;
-    in.TrackedTime = in.TimeOf(this->CachedIndex);
-    if (in.TimeSteps.size() < 2)
-    {
-      vtkWarningMacro("the field has a single time step: the output is the initial mesh");
-    }
   }
   else if (in.RequestedIndex == this->CachedIndex + 1)
   {
-    const double dt = in.TimeOf(in.RequestedIndex) - in.TimeOf(this->CachedIndex);
-    if (!frame.SameGeometry(in.Frame))
-    {
-      vtkErrorMacro(<< "the frame at time " << in.TimeOf(in.RequestedIndex)
-                    << " has a grid (dimensions, origin or spacing) different from the previous "
-                       "frame: tracking stops at time "
-                    << in.TrackedTime);
-      in.Stopped = true;
-    }
-    else if (!(dt > 0.0))
-    {
-      vtkErrorMacro(<< "time steps must increase (" << in.TimeOf(this->CachedIndex) << " then "
-                    << in.TimeOf(in.RequestedIndex) << "): tracking stops at time "
-                    << in.TrackedTime);
-      in.Stopped = true;
-    }
-    else
-    {
-      in.Tracker.Step(in.Frame, frame, dt, SMPFor);
-      in.Frame = std::move(frame);
-      this->CachedIndex = in.RequestedIndex;
-      in.TrackedTime = in.TimeOf(this->CachedIndex);
-    }
+    this->AdvanceTracking();
   }
 
   const int total = std::max(1, in.TargetIndex - in.StartIndex);
@@ -672,9 +380,93 @@ int vtkSurfaceTracker::RequestData(
     return 1;
   }
   finish();
+  this->FillOutput(output, outputVector->GetInformationObject(0));
+  return 1;
+}
 
-  // The output: the initial structure and arrays, at the tracked positions, with our arrays.
-  const auto& X = in.Tracker.Points();
+//------------------------------------------------------------------------------
+bool vtkSurfaceTracker::StartTracking(
+  vtkImageData* image, vtkDataArray* scalars, vtkPolyData* surface)
+{
+  // The initial mesh, projected onto the surface of the start frame.
+  Internals& in = *this->Internal;
+  surftrack::adapter::InitialMesh initial =
+    surftrack::adapter::MakeInitialMesh(surface, image, scalars, this->IsoValue);
+  for (const std::string& warning : initial.warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
+  if (initial.triangles.empty())
+  {
+    return false;
+  }
+  in.Structure = vtkSmartPointer<vtkPolyData>::New();
+  in.Structure->CopyStructure(initial.mesh);
+  in.Structure->GetPointData()->PassData(initial.mesh->GetPointData());
+  in.Structure->GetCellData()->PassData(initial.mesh->GetCellData());
+  in.InputPoints = initial.points;
+  if (surface)
+  {
+    double range[2];
+    scalars->GetFiniteRange(range, 0);
+    if (!(this->IsoValue >= range[0] && this->IsoValue <= range[1]))
+    {
+      vtkWarningMacro(<< "the iso value " << this->IsoValue << " is outside the range [" << range[0]
+                      << ", " << range[1] << "] of the field at time "
+                      << in.TimeOf(in.RequestedIndex)
+                      << ": there is no surface to track; vertices that cannot reach one stay "
+                         "as given (Status DEGENERATE)");
+    }
+  }
+  in.Tracker.Start(in.Next, std::move(initial.points), std::move(initial.triangles),
+    surftrack::adapter::MakeOptions(this), SMPFor, surftrack::adapter::LocatorSearch);
+  in.Frame = std::move(in.Next);
+  in.Stopped = false;
+  this->CachedIndex = in.RequestedIndex;
+  in.TrackedTime = in.TimeOf(this->CachedIndex);
+  if (in.TimeSteps.size() < 2)
+  {
+    vtkWarningMacro("the field has a single time step: the output is the initial mesh");
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkSurfaceTracker::AdvanceTracking()
+{
+  // One step from the cached frame to the next one.
+  Internals& in = *this->Internal;
+  const double dt = in.TimeOf(in.RequestedIndex) - in.TimeOf(this->CachedIndex);
+  if (!in.Next.SameGeometry(in.Frame))
+  {
+    vtkErrorMacro(<< "the frame at time " << in.TimeOf(in.RequestedIndex)
+                  << " has a grid (dimensions, origin or spacing) different from the previous "
+                     "frame: tracking stops at time "
+                  << in.TrackedTime);
+    in.Stopped = true;
+    return;
+  }
+  if (!(dt > 0.0))
+  {
+    vtkErrorMacro(<< "time steps must increase (" << in.TimeOf(this->CachedIndex) << " then "
+                  << in.TimeOf(in.RequestedIndex) << "): tracking stops at time "
+                  << in.TrackedTime);
+    in.Stopped = true;
+    return;
+  }
+  in.Tracker.Step(in.Frame, in.Next, dt, SMPFor);
+  in.Frame = std::move(in.Next);
+  this->CachedIndex = in.RequestedIndex;
+  in.TrackedTime = in.TimeOf(this->CachedIndex);
+}
+
+//------------------------------------------------------------------------------
+void vtkSurfaceTracker::FillOutput(vtkPolyData* output, vtkInformation* outInfo)
+{
+  // The initial structure and arrays, at the tracked positions, with the tracker's arrays.
+  Internals& in = *this->Internal;
+  const surftrack::MeshTracker& tracker = in.Tracker;
+  const auto& X = tracker.Points();
   const vtkIdType n = static_cast<vtkIdType>(X.size());
   output->CopyStructure(in.Structure);
   output->GetPointData()->PassData(in.Structure->GetPointData());
@@ -689,23 +481,20 @@ int vtkSurfaceTracker::RequestData(
   output->SetPoints(points);
 
   const TrackerArrays arrays = AddTrackerArrays(output->GetPointData(), n);
-
-  const auto& V = in.Tracker.Velocity();
-  const auto& S = in.Tracker.Status();
   std::vector<double> normalSpeed, surfaceDistance;
-  in.Tracker.SurfaceMeasures(in.Frame, normalSpeed, surfaceDistance, SMPFor);
+  tracker.SurfaceMeasures(in.Frame, normalSpeed, surfaceDistance, SMPFor);
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
       const Vec3 d = X[i].allFinite() ? Vec3(X[i] - in.InputPoints[i]) : Vec3::Zero();
-      arrays.Velocity->SetTypedTuple(i, V[i].data());
+      arrays.Velocity->SetTypedTuple(i, tracker.Velocity()[i].data());
       arrays.Displacement->SetTypedTuple(i, d.data());
       arrays.NormalSpeed->SetValue(i, normalSpeed[i]);
       arrays.SurfaceDistance->SetValue(i, surfaceDistance[i]);
-      arrays.Residual->SetValue(i, in.Tracker.Residual()[i]);
-      arrays.Determinacy->SetValue(i, in.Tracker.Determinacy()[i]);
-      arrays.FairingDisplacement->SetValue(i, in.Tracker.FairingDisplacement()[i]);
-      arrays.Status->SetValue(i, static_cast<unsigned char>(S[i]));
+      arrays.Residual->SetValue(i, tracker.Residual()[i]);
+      arrays.Determinacy->SetValue(i, tracker.Determinacy()[i]);
+      arrays.FairingDisplacement->SetValue(i, tracker.FairingDisplacement()[i]);
+      arrays.Status->SetValue(i, static_cast<unsigned char>(tracker.Status()[i]));
     }
   });
 
@@ -713,14 +502,11 @@ int vtkSurfaceTracker::RequestData(
   tracked->SetName("TrackedTime");
   tracked->InsertNextValue(in.TrackedTime);
   output->GetFieldData()->AddArray(tracked);
-  if (outputVector->GetInformationObject(0)->Has(
-        vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
-      outputVector->GetInformationObject(0)->Get(
-        vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
   }
-  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -56,6 +56,9 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkDataArray;
+class vtkImageData;
+
 class SURFACETRACKINGFILTERS_EXPORT vtkSurfaceTracker : public vtkPolyDataAlgorithm
 {
 public:
@@ -255,6 +258,12 @@ protected:
 private:
   vtkSurfaceTracker(const vtkSurfaceTracker&) = delete;
   void operator=(const vtkSurfaceTracker&) = delete;
+
+  // The parts of RequestData, on the frame of this pass: start tracking on it (false: nothing to
+  // track), step to it, and write the output.
+  bool StartTracking(vtkImageData* image, vtkDataArray* scalars, vtkPolyData* surface);
+  void AdvanceTracking();
+  void FillOutput(vtkPolyData* output, vtkInformation* outInfo);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

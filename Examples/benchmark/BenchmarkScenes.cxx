@@ -1,11 +1,11 @@
 #include "BenchmarkScenes.h"
 
+#include "SurfaceTrackerInput.h"
 #include "vtkMetaballField.h"
 #include "vtkPaperSceneSource.h"
 
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkFlyingEdges3D.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -92,22 +92,18 @@ vtkSmartPointer<vtkPolyData> BallsAt(const std::vector<Ball>& balls, double t)
   return particles;
 }
 
+// The field of a frame, as vtkSurfaceTracker takes it.
 GridField FieldOf(vtkImageData* image)
 {
-  int dims[3];
-  image->GetDimensions(dims);
-  double origin[3], spacing[3];
-  image->GetOrigin(origin);
-  image->GetSpacing(spacing);
-  vtkDoubleArray* values = vtkDoubleArray::SafeDownCast(image->GetPointData()->GetScalars());
-  if (!values)
+  std::string error;
+  vtkIdType nonFinite = 0;
+  GridField field =
+    surftrack::adapter::FrameField(image, image->GetPointData()->GetScalars(), error, nonFinite);
+  if (field.Empty())
   {
-    throw std::runtime_error("vtkMetaballField gave no double scalars");
+    throw std::runtime_error("the frame of vtkMetaballField: " + error);
   }
-  const double* v = values->GetPointer(0);
-  return GridField({ dims[0], dims[1], dims[2] }, Vec3(origin[0], origin[1], origin[2]),
-    Vec3(spacing[0], spacing[1], spacing[2]),
-    std::vector<double>(v, v + values->GetNumberOfValues()));
+  return field;
 }
 }
 
@@ -225,30 +221,10 @@ vtkSmartPointer<vtkImageData> WrapAsImage(const GridField& field)
 void ContourMesh(
   const GridField& field, std::vector<Vec3>& points, std::vector<std::array<int, 3>>& triangles)
 {
-  vtkNew<vtkFlyingEdges3D> contour;
-  contour->SetInputData(WrapAsImage(field));
-  contour->SetValue(0, 0.0);
-  contour->ComputeNormalsOff();
-  contour->ComputeGradientsOff();
-  contour->ComputeScalarsOff();
-  contour->Update();
-  vtkPolyData* mesh = contour->GetOutput();
-  points.resize(mesh->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    mesh->GetPoint(i, points[i].data());
-  }
-  triangles.clear();
-  vtkCellArray* polys = mesh->GetPolys();
-  vtkIdType npts;
-  const vtkIdType* ids;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
-  {
-    if (npts == 3)
-    {
-      triangles.push_back(
-        { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-    }
-  }
+  vtkSmartPointer<vtkImageData> image = WrapAsImage(field);
+  surftrack::adapter::InitialMesh mesh =
+    surftrack::adapter::MakeInitialMesh(nullptr, image, image->GetPointData()->GetScalars(), 0.0);
+  points = std::move(mesh.points);
+  triangles = std::move(mesh.triangles);
 }
 }

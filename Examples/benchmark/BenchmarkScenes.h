@@ -55,8 +55,8 @@ void AppendFrames(const SceneConfig& config, int first, int count, Frames& frame
 /// scalars named "Metaball".
 vtkSmartPointer<vtkImageData> WrapAsImage(const surftrack::GridField& field);
 
-/// The Flying Edges contour f = 0 of the field, as the tracker's initial mesh (what
-/// vtkSurfaceTracker does without a surface input).
+/// The Flying Edges contour f = 0 of the field, as the tracker's initial mesh (vtkSurfaceTracker's
+/// own, without a surface input).
 void ContourMesh(const surftrack::GridField& field, std::vector<surftrack::Vec3>& points,
   std::vector<std::array<int, 3>>& triangles);
 }

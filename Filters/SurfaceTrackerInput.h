@@ -1,0 +1,56 @@
+// SurfaceTracking: vtkSurfaceTracker's inputs cleaned up for the core: the field of a frame as a
+// GridField, and the initial triangle mesh (the surface input triangulated, or the contour of the
+// first frame without its non-finite parts).
+//
+// Private to the module (not installed, not wrapped). Exported only for surftrack_benchmark,
+// which drives the core directly and must give it exactly what the filter gives it.
+#ifndef SurfaceTrackerInput_h
+#define SurfaceTrackerInput_h
+
+#include "SurfaceTrackingFiltersModule.h" // For export macro
+
+#include "GridField.h"
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkImageData;
+class vtkPolyData;
+
+namespace surftrack
+{
+namespace adapter
+{
+/// The field of one frame: component 0 of `scalars` (any numeric type) on the image's grid, or
+/// an empty field and the reason in `error` (no scalars, several components, an oriented image,
+/// fewer than 6 points along an axis, a value count that does not match, a non-positive
+/// spacing). nonFinite counts the non-finite values copied.
+SURFACETRACKINGFILTERS_EXPORT GridField FrameField(
+  vtkImageData* image, vtkDataArray* scalars, std::string& error, vtkIdType& nonFinite);
+
+/// The mesh the tracker starts from.
+struct InitialMesh
+{
+  vtkSmartPointer<vtkPolyData> mesh;         ///< triangles only: the output's cells and arrays
+  std::vector<Vec3> points;                  ///< its points (#V), non-finite ones as given
+  std::vector<std::array<int, 3>> triangles; ///< its triangles (#F); empty: nothing to track
+  /// What was dropped or changed, in order, for the filter to report; when there is nothing to
+  /// track, the last says why.
+  std::vector<std::string> warnings;
+};
+
+/// The surface input (vertices and lines dropped, polygons and strips triangulated, triangles
+/// with point ids out of range ignored), or without one (surface null) the vtkFlyingEdges3D
+/// contour of the first frame `image` at `iso` (array `scalars`) without the triangles that touch
+/// non-finite values.
+SURFACETRACKINGFILTERS_EXPORT InitialMesh MakeInitialMesh(
+  vtkPolyData* surface, vtkImageData* image, vtkDataArray* scalars, double iso);
+}
+}
+
+#endif
