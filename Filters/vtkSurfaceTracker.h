@@ -18,10 +18,14 @@
  *     mesh, not the grid); time derivatives of f, grad f and the Hessian from the two frames.
  *  2. Velocity: the paper's 6 conditions (level set, total velocity, curvature invariance of K
  *     and H), each linear in v, scaled to velocity units and weighted, solved as a 6x3 linear
- *     least-squares problem by SVD (rank-deficiency safe). VelocityMethod picks the rows.
- *  3. Time stepping: explicit midpoint rule, then Newton projection onto the surface of frame n+1
+ *     least-squares problem by damped SVD (rank-deficiency safe). VelocityMethod picks the rows.
+ *  3. Rigid completion (RIGID_COMPLETION, the default; beyond the paper): where the level-set and
+ *     curvature rows say nothing (a sphere turning, a surface of revolution), the velocity is
+ *     completed by the rigid motion fitted to the rows of a material neighbourhood of radius
+ *     NeighbourhoodRadius (found once, at the start, with vtkStaticPointLocator).
+ *  4. Time stepping: explicit midpoint rule, then Newton projection onto the surface of frame n+1
  *     (paper Eq. 12).
- *  4. Fairing (paper Sec. 3.4): FairingIterations passes of one-ring springs with the initial edge
+ *  5. Fairing (paper Sec. 3.4): FairingIterations passes of one-ring springs with the initial edge
  *     lengths in the tangent plane, each followed by projection.
  *
  * Time: UpdateTimeStep(t) gives the mesh advected from StartTime through every frame up to the
@@ -40,8 +44,9 @@
  * extending J. Stam and R. Schmidt, "On the velocity of an implicit surface", ACM TOG 30(3), 2011.
  *
  * @warning Vertices whose derivative stencil leaves the grid stop where they are (Status
- * OUTSIDE_GRID); vertices with a zero, round-off or non-finite gradient, a step longer than 4 grid
- * cells, or no surface within reach of their projection stop for the step (DEGENERATE). The
+ * OUTSIDE_GRID); vertices with a zero, round-off or non-finite gradient, a step that leaves the
+ * grid and is longer than 4 grid cells (a wild velocity rather than the surface leaving the grid),
+ * or no surface within reach of their projection stop for the step (DEGENERATE). The
  * tangential motion of a sphere turning about its centre, or of a plane sliding in itself, is
  * invisible in f: there only fairing moves the vertices (Determinacy shows where). Topology
  * changes are not handled. Oriented images (non-identity direction matrix) are rejected.
@@ -84,7 +89,8 @@ public:
   {
     TRACKED = 0,      ///< moved with a fully determined velocity
     OUTSIDE_GRID = 1, ///< left the grid: stopped for good
-    DEGENERATE = 2,   ///< zero/non-finite gradient or value, step > 4 cells, no surface: stopped
+    DEGENERATE = 2,   ///< zero/non-finite gradient or value, a step out of the grid over 4
+                      ///< cells, no surface within reach: stopped for the step
     UNDETERMINED = 3  ///< moved, but part of the tangential velocity was not determined
   };
 
@@ -146,7 +152,8 @@ public:
 
   ///@{
   /// RIGID_COMPLETION: damping of each neighbourhood's fitted rotation, relative to the largest
-  /// eigenvalue of its 6x6 system, so that an invisible spin falls back to none. Default 1e-3.
+  /// eigenvalue of its translation block, so that an invisible spin falls back to none. Default
+  /// 1e-3.
   vtkSetClampMacro(RigidDamping, double, 0.0, 1.0);
   vtkGetMacro(RigidDamping, double);
   ///@}
@@ -177,8 +184,10 @@ public:
   ///@}
 
   ///@{
-  /// Relative singular-value cut-off of the weighted system: directions whose singular value is
-  /// below this fraction of the largest get no velocity (minimum-norm solution). Default 1e-3.
+  /// Relative damping of the weighted system (Tikhonov, not a cut-off): lambda =
+  /// SingularValueThreshold * sigma_max, filter factors sigma^2 / (sigma^2 + lambda^2), so
+  /// directions whose singular value is well below lambda get no velocity, those well above are
+  /// solved exactly, continuously in between. Default 1e-3.
   vtkSetClampMacro(SingularValueThreshold, double, 0.0, 1.0);
   vtkGetMacro(SingularValueThreshold, double);
   ///@}

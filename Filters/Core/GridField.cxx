@@ -72,8 +72,9 @@ decltype(auto) WithOrder(int order, F&& f)
   }
 }
 
-// The 1-D weights of orders 0..MaxOrder at u (LagrangeWeights() with a compile-time order, so
-// that the loops unroll; the same operations in the same order).
+// The 1-D Lagrange weights on the nodes 0..5 at local coordinate u (in node units), orders
+// 0..MaxOrder: w[d][m] = d^d/du^d of the m-th basis polynomial at u (a compile-time order, so
+// that the loops unroll).
 template <int MaxOrder>
 void WeightsUpTo(double u, std::array<std::array<double, StencilSize>, 4>& w)
 {
@@ -267,11 +268,6 @@ int ThirdIndex(int i, int j, int k)
     { { 2, 4, 5 }, { 4, 7, 8 }, { 5, 8, 9 } },
   };
   return table[i][j][k];
-}
-
-void LagrangeWeights(double u, std::array<std::array<double, StencilSize>, 4>& w, int maxOrder)
-{
-  WithOrder(maxOrder, [&](auto o) { WeightsUpTo<decltype(o)::value>(u, w); });
 }
 
 GridField::GridField(const std::array<int, 3>& dims, const Vec3& origin, const Vec3& spacing,

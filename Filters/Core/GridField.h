@@ -101,10 +101,6 @@ struct ProjectionLimits
   double tolerance; ///< length units
   double maxStep;   ///< length units
 };
-
-/// 1-D Lagrange weights on the nodes 0..5 at local coordinate u (in node units):
-/// w[d][m] = d^d/du^d of the m-th basis polynomial at u, for d = 0..maxOrder (<= 3).
-void LagrangeWeights(double u, std::array<std::array<double, StencilSize>, 4>& w, int maxOrder = 3);
 }
 
 #endif

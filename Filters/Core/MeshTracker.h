@@ -3,14 +3,15 @@
 // One step from frame f0 (time t0) to frame f1 (t1 = t0 + dt), per vertex:
 //  - the field between frames is the linear interpolation f(x, t0 + a dt) = (1-a) f0 + a f1, so
 //    its time derivatives are the frame differences (f1 - f0)/dt (second-order accurate at the
-//    midpoint a = 1/2, METHOD-NOTES "Derivatives from a grid");
+//    midpoint a = 1/2, docs/METHOD.md "Time derivatives from two frames");
 //  - explicit midpoint rule: v0 = v(x0, a=0), xh = x0 + dt/2 v0, vh = v(xh, a=1/2),
 //    x1 = x0 + dt vh;
 //  - Newton projection of x1 onto f1 = iso (paper Eq. 12);
 // then fairing of the whole mesh on f1 (paper Sec. 3.4, Fairing.h).
 // A vertex whose stencil leaves the grid stops where it was (status OutsideGrid, for good); one
-// with a zero or non-finite gradient, a step longer than 4 grid cells, or no surface within reach
-// of its projection stops for the step (status Degenerate).
+// with a zero or non-finite gradient, a step that leaves the grid and is longer than 4 grid cells
+// (a wild velocity, not the surface leaving the grid), or no surface within reach of its
+// projection stops for the step (status Degenerate).
 #ifndef SurfaceTracking_MeshTracker_h
 #define SurfaceTracking_MeshTracker_h
 
@@ -29,8 +30,8 @@ enum class VertexStatus : std::uint8_t
 {
   Tracked = 0,     ///< moved with a velocity of full rank
   OutsideGrid = 1, ///< left the grid (stopped for good)
-  Degenerate = 2,  ///< zero, round-off or non-finite gradient or value, a step over 4 cells, or
-                   ///< no surface within reach (stopped for this step)
+  Degenerate = 2,  ///< zero, round-off or non-finite gradient or value, a step out of the grid
+                   ///< over 4 cells, or no surface within reach (stopped for this step)
   Undetermined = 3 ///< moved, but part of the tangential velocity was not determined
 };
 

@@ -1,6 +1,6 @@
 // SurfaceTracking core: completing the velocity the field cannot determine from the rigid motion
-// that best fits a neighbourhood (beyond the paper; METHOD-NOTES "What the published method cannot
-// do").
+// that best fits a neighbourhood (beyond the paper; docs/METHOD.md "What per-vertex rows cannot
+// see").
 //
 // At a vertex, the level-set and curvature rows A v = b (3x3, scaled to velocity units as in
 // Velocity.h) determine v only in the span of their large singular directions: on a one-ball

@@ -1,6 +1,6 @@
 // SurfaceTracking core: the surface velocity at one point from the field's local data.
 //
-// Every condition is linear in the velocity v (see ../shared/METHOD-NOTES.md):
+// Every condition is linear in the velocity v (docs/METHOD.md):
 //   level set      (paper Eq. 2/3)              g'v = -f_t                        1 row
 //   total velocity (Stam & Schmidt; paper Eq. 5) P (Hf v + g_t) = 0, P = I - nn'   3 rows (rank 2)
 //   curvature      (paper Eq. 8/10)              gradK'v = -K_t, gradH'v = -H_t    2 rows

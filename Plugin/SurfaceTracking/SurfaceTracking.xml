@@ -401,8 +401,9 @@
                             panel_visibility="advanced">
         <DoubleRangeDomain max="1" min="0" name="range" />
         <Documentation>
-          Relative singular-value cut-off of the weighted system: directions whose singular
-          value is below this fraction of the largest get no velocity (minimum-norm solution).
+          Relative damping of the weighted system (Tikhonov, not a cut-off): lambda = this value
+          times the largest singular value; directions whose singular value is well below lambda
+          get no velocity, those well above it are solved exactly, continuously in between.
           In [0, 1]. Default 0.001.
         </Documentation>
       </DoubleVectorProperty>
@@ -431,7 +432,8 @@
         <DoubleRangeDomain max="1" min="0" name="range" />
         <Documentation>
           Rigid completion: damping of each neighbourhood's fitted rotation, relative to the
-          largest eigenvalue of its 6x6 system, so that an invisible spin falls back to none.
+          largest eigenvalue of its translation block, so that an invisible spin falls back to
+          none.
           In [0, 1]. Default 0.001.
         </Documentation>
         <Hints>
