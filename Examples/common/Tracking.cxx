@@ -1,0 +1,126 @@
+#include "Tracking.h"
+
+#include "Messages.h"
+#include "TemporalImageSource.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPaperSceneSource.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkSurfaceTracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace surftrack_common
+{
+using SDDP = vtkStreamingDemandDrivenPipeline;
+
+std::vector<double> TrackerTimeSteps(vtkSurfaceTracker* tracker, MessageLog* log)
+{
+  tracker->UpdateInformation();
+  if (log && log->HasErrors())
+  {
+    throw std::runtime_error(log->Take(""));
+  }
+  vtkInformation* info = tracker->GetOutputInformation(0);
+  if (!info->Has(SDDP::TIME_STEPS()) || info->Length(SDDP::TIME_STEPS()) == 0)
+  {
+    throw std::runtime_error("the field series has no time steps");
+  }
+  const double* t = info->Get(SDDP::TIME_STEPS());
+  return { t, t + info->Length(SDDP::TIME_STEPS()) };
+}
+
+vtkPolyData* TrackTo(vtkSurfaceTracker* tracker, double t, MessageLog* log)
+{
+  const int ok = tracker->UpdateTimeStep(t);
+  std::ostringstream message;
+  if (!ok || (log && log->HasErrors()))
+  {
+    message << "tracking failed at time " << t;
+    throw std::runtime_error(log ? log->Take(message.str()) : message.str());
+  }
+  vtkPolyData* output = tracker->GetOutput();
+  if (output->GetNumberOfPoints() == 0)
+  {
+    message << "nothing to track: no surface at iso value " << tracker->GetIsoValue() << " at time "
+            << t;
+    throw std::runtime_error(message.str());
+  }
+  vtkDataArray* tracked = output->GetFieldData()->GetArray("TrackedTime");
+  if (!tracked || std::abs(tracked->GetTuple1(0) - t) > TimeSlack(t))
+  {
+    message << "tracking stopped before time " << t;
+    throw std::runtime_error(message.str());
+  }
+  return output;
+}
+
+ExactError::ExactError(vtkPaperSceneSource* scene, double t0, vtkPolyData* start)
+  : Scene(scene)
+{
+  double R[9], c[3];
+  scene->GetRigidMotion(t0, R, c);
+  this->Material = vtkSmartPointer<vtkPoints>::New();
+  this->Material->SetDataTypeToDouble();
+  this->Material->SetNumberOfPoints(start->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < start->GetNumberOfPoints(); ++i)
+  {
+    double x[3], x0[3];
+    start->GetPoint(i, x);
+    for (int j = 0; j < 3; ++j)
+    {
+      x0[j] = R[0 + j] * (x[0] - c[0]) + R[3 + j] * (x[1] - c[1]) + R[6 + j] * (x[2] - c[2]);
+    }
+    this->Material->SetPoint(i, x0);
+  }
+}
+
+ExactError::Distances ExactError::Measure(double t, vtkPolyData* mesh, bool addArray) const
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  if (n != this->Material->GetNumberOfPoints())
+  {
+    throw std::runtime_error("the tracked mesh has another number of points than at the start");
+  }
+  vtkNew<vtkPoints> exact;
+  exact->SetDataTypeToDouble();
+  this->Scene->TransformPoints(t, this->Material, exact);
+  vtkNew<vtkDoubleArray> error;
+  error->SetName("ExactPositionError");
+  error->SetNumberOfTuples(n);
+  Distances d;
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double x[3], e[3];
+    mesh->GetPoint(i, x);
+    exact->GetPoint(i, e);
+    const double distance = std::sqrt(vtkMath::Distance2BetweenPoints(x, e));
+    error->SetValue(i, distance);
+    sum += distance;
+    d.Max = std::max(d.Max, distance);
+  }
+  d.Mean = n ? sum / n : 0.0;
+  if (addArray)
+  {
+    mesh->GetPointData()->AddArray(error);
+  }
+  return d;
+}
+
+double ExactError::Percent(double length) const
+{
+  return 100.0 * length / this->Scene->GetBallRadius();
+}
+}

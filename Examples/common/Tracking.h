@@ -1,0 +1,61 @@
+/**
+ * Tracking: driving vtkSurfaceTracker one time step at a time, and measuring it against a paper
+ * scene's exact motion.
+ */
+#ifndef SurfaceTracking_Tracking_h
+#define SurfaceTracking_Tracking_h
+
+#include "vtkSmartPointer.h"
+
+#include <vector>
+
+class vtkPaperSceneSource;
+class vtkPoints;
+class vtkPolyData;
+class vtkSurfaceTracker;
+
+namespace surftrack_common
+{
+class MessageLog;
+
+/// The tracker's time steps (from its StartTime on), by an information pass. Throws
+/// std::runtime_error with the first VTK error kept by `log` (may be null), or when there are
+/// none.
+std::vector<double> TrackerTimeSteps(vtkSurfaceTracker* tracker, MessageLog* log);
+
+/// tracker->UpdateTimeStep(t), checked: returns the tracker's output, the mesh tracked to t.
+/// Throws std::runtime_error "tracking failed at time t: first VTK error" (the errors kept by
+/// `log`, which may be null), "nothing to track" for an empty mesh, or "tracking stopped before
+/// time t".
+vtkPolyData* TrackTo(vtkSurfaceTracker* tracker, double t, MessageLog* log);
+
+/// The distance of each tracked vertex from its exact position under a paper scene's rigid
+/// motion.
+class ExactError
+{
+public:
+  /// `start`: the tracked mesh at time t0. Its points, carried back to time 0 by the inverse
+  /// motion, x0 = R(t0)^T (x(t0) - c(t0)), are the material points the scene's motion moves.
+  ExactError(vtkPaperSceneSource* scene, double t0, vtkPolyData* start);
+
+  struct Distances
+  {
+    double Mean = 0; ///< scene length units
+    double Max = 0;
+  };
+
+  /// The distances of the vertices of `mesh`, the tracked mesh at time t (the points of the start
+  /// mesh, moved); with `addArray` also as the double point array ExactPositionError of `mesh`.
+  /// Throws std::runtime_error when the mesh has another number of points than the start mesh.
+  Distances Measure(double t, vtkPolyData* mesh, bool addArray) const;
+
+  /// A length in % of the scene's ball radius.
+  double Percent(double length) const;
+
+private:
+  vtkSmartPointer<vtkPaperSceneSource> Scene;
+  vtkSmartPointer<vtkPoints> Material;
+};
+}
+
+#endif
