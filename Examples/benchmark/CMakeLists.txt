@@ -4,6 +4,7 @@
 add_executable(surftrack_benchmark
   surftrack_benchmark.cxx
   BenchmarkMeasures.cxx
+  BenchmarkReport.cxx
   BenchmarkScenes.cxx)
 target_link_libraries(surftrack_benchmark
   PRIVATE

@@ -128,6 +128,34 @@ class NamesTest(unittest.TestCase):
         self.assertEqual(vtkSurfaceTracker.GetVelocityMethodFromName("rigid completion"), -1)
 
 
+class PluginXmlTest(unittest.TestCase):
+    def test_xml_defaults_are_the_classes_defaults(self):
+        # The plugin's default_values are a copy of the classes' defaults (vtkSurfaceTracker's are
+        # the core's TrackerOptions): every numeric property of each proxy must agree with a new
+        # object's getter.
+        import xml.etree.ElementTree as ET
+        import surfacetracking
+        path = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'Plugin',
+                            'SurfaceTracking', 'SurfaceTracking.xml')
+        checked = 0
+        for proxy in ET.parse(path).iter('SourceProxy'):
+            obj = getattr(surfacetracking, proxy.get('class'))()
+            for prop in proxy:
+                if (prop.tag not in ('IntVectorProperty', 'DoubleVectorProperty')
+                        or prop.get('default_values') is None
+                        or prop.get('information_only') == '1'):
+                    continue
+                name = proxy.get('class') + '.' + prop.get('command')
+                getter = getattr(obj, 'G' + prop.get('command')[1:], None)
+                self.assertIsNotNone(getter, name + ' has no getter')
+                got = getter()
+                got = list(got) if isinstance(got, (tuple, list)) else [got]
+                want = [float(v) for v in prop.get('default_values').split()]
+                self.assertEqual([float(v) for v in got], want, name)
+                checked += 1
+        self.assertGreaterEqual(checked, 26)
+
+
 class AccuracyTest(unittest.TestCase):
     """Mean error over all frames against the exact rigid motion of the scene."""
 

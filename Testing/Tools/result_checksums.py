@@ -9,7 +9,10 @@ scenes and methods: the check that a clean-up changes no result.
 
 Each line is `scene method frame what md5`; the meshes come from `surftrack --scene`
 (12 steps by default, every frame), so the whole chain (contour, projection, velocity,
-fairing, output arrays) is covered.
+fairing, output arrays) is covered. `--variants` adds runs with non-default parameters
+(VARIANTS below: the other curvature formula, adaptive stiffness, other fairing, weights,
+thresholds, radius, damping and iso value, two threads) after the default lines, which stay
+the same, so an old baseline still compares line for line.
 """
 import argparse
 import hashlib
@@ -42,6 +45,34 @@ def mesh_lines(path, prefix):
             yield f"{prefix} {kind}:{arr.GetName()} {digest(arr)}"
 
 
+# name, scene, methods, surftrack options: every parameter off its default at least once.
+VARIANTS = [
+    ("belyaev-adaptive", "rotation", "normal,total,curvature,rigid",
+     ["--formula", "belyaev", "--adaptive-stiffness", "--fairing-iterations", "3"]),
+    ("unfaired-2threads", "fused", "curvature,rigid",
+     ["--fairing-iterations", "0", "--threads", "2"]),
+    ("rigid-parameters", "orbit", "rigid,total",
+     ["--neighbourhood-radius", "0.8", "--completion-threshold", "0.1", "--rigid-damping", "0.01",
+      "--singular-threshold", "0.01"]),
+    ("weights-iso", "screw", "curvature,rigid",
+     ["--total-velocity-weight", "0.5", "--curvature-weight", "2", "--level-set-weight", "0.7",
+      "--fairing-stiffness", "0.3", "--iso", "0.01"]),
+]
+
+
+def track(exe, out, scene, methods, grid, frames_per_revolution, steps, extra):
+    """Runs surftrack on a scene; yields (method, its .vtp files: first, middle, last)."""
+    cmd = [exe, "--scene", scene, "--method", methods, "--grid", str(grid),
+           "--frames-per-revolution", str(frames_per_revolution),
+           "--revolutions", repr(steps / frames_per_revolution), "--quiet", "-o", out] + extra
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
+    for method in methods.split(","):
+        folder = os.path.join(out, method)
+        frames = sorted(f for f in os.listdir(folder) if f.endswith(".vtp"))
+        yield method, [os.path.join(folder, f) for f in (frames[0], frames[len(frames) // 2],
+                                                          frames[-1])]
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--build", default="build", help="build folder with bin/surftrack")
@@ -51,22 +82,23 @@ def main():
     p.add_argument("--grid", type=int, default=48)
     p.add_argument("--frames-per-revolution", type=int, default=120)
     p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--variants", action="store_true",
+                   help="also the runs with non-default parameters (VARIANTS)")
     a = p.parse_args()
     exe = os.path.join(a.build, "bin", "surftrack")
     with tempfile.TemporaryDirectory() as tmp:
         for scene in a.scenes.split(","):
-            out = os.path.join(tmp, scene)
-            revolutions = a.steps / a.frames_per_revolution
-            cmd = [exe, "--scene", scene, "--method", a.methods, "--grid", str(a.grid),
-                   "--frames-per-revolution", str(a.frames_per_revolution),
-                   "--revolutions", repr(revolutions), "--threads", str(a.threads),
-                   "--quiet", "-o", out]
-            subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-            for method in a.methods.split(","):
-                folder = os.path.join(out, method)
-                frames = sorted(f for f in os.listdir(folder) if f.endswith(".vtp"))
-                for f in (frames[0], frames[len(frames) // 2], frames[-1]):
-                    for line in mesh_lines(os.path.join(folder, f), f"{scene} {method} {f}"):
+            runs = track(exe, os.path.join(tmp, scene), scene, a.methods, a.grid,
+                         a.frames_per_revolution, a.steps, ["--threads", str(a.threads)])
+            for method, files in runs:
+                for f in files:
+                    for line in mesh_lines(f, f"{scene} {method} {os.path.basename(f)}"):
+                        print(line)
+        for name, scene, methods, extra in VARIANTS if a.variants else []:
+            runs = track(exe, os.path.join(tmp, name), scene, methods, 40, 60, 12, extra)
+            for method, files in runs:
+                for f in files:
+                    for line in mesh_lines(f, f"{name}:{scene} {method} {os.path.basename(f)}"):
                         print(line)
     return 0
 
