@@ -62,6 +62,10 @@ MessageLog* MessageLog::Installed()
 void MessageLog::DisplayErrorText(const char* text)
 {
   this->Errors.push_back(OneLine(text));
+  if (this->EchoErrors && !this->Quiet)
+  {
+    std::cerr << this->Program << ": VTK error: " << this->Errors.back() << "\n";
+  }
 }
 
 void MessageLog::DisplayWarningText(const char* text)

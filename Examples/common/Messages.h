@@ -3,7 +3,8 @@
  *
  * MessageLog is a program's vtkOutputWindow: it keeps the errors (the first becomes the
  * program's error message, with context: which file, which frame), writes each warning to
- * stderr as one line "PROGRAM: warning: what" unless quiet, and drops debug text.
+ * stderr as one line "PROGRAM: warning: what" unless quiet, and drops debug text. A program
+ * that may not ask for every error (an interactive one) also echoes them as they come.
  * ErrorCatcher takes the errors of one object instead, for its owner to report.
  */
 #ifndef SurfaceTracking_Messages_h
@@ -54,6 +55,8 @@ public:
 
   std::string Program = "surftrack";
   bool Quiet = false;
+  /// Also write each error to stderr as it comes, "PROGRAM: VTK error: what" (unless quiet).
+  bool EchoErrors = false;
 
 protected:
   MessageLog() = default;

@@ -27,6 +27,10 @@ using SDDP = vtkStreamingDemandDrivenPipeline;
 
 std::vector<double> TrackerTimeSteps(vtkSurfaceTracker* tracker, MessageLog* log)
 {
+  if (log)
+  {
+    log->Take(""); // errors from before are not this pass's
+  }
   tracker->UpdateInformation();
   if (log && log->HasErrors())
   {
@@ -43,6 +47,10 @@ std::vector<double> TrackerTimeSteps(vtkSurfaceTracker* tracker, MessageLog* log
 
 vtkPolyData* TrackTo(vtkSurfaceTracker* tracker, double t, MessageLog* log)
 {
+  if (log)
+  {
+    log->Take(""); // errors from before are not this step's
+  }
   const int ok = tracker->UpdateTimeStep(t);
   std::ostringstream message;
   if (!ok || (log && log->HasErrors()))

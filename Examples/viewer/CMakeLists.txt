@@ -14,6 +14,7 @@ add_executable(surftrack_viewer
   ViewerOptions.cxx)
 target_link_libraries(surftrack_viewer
   PRIVATE
+    surftrack_common
     SurfaceTracking::Filters
     glfw
     VTK::CommonCore

@@ -1,25 +1,21 @@
 #include "TrackingView.h"
 
+#include "SceneField.h"
+#include "Tracking.h"
 #include "ViewerOptions.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
-#include "vtkDataArray.h"
-#include "vtkFieldData.h"
 #include "vtkFlyingEdges3D.h"
-#include "vtkInformation.h"
 #include "vtkLookupTable.h"
-#include "vtkMath.h"
 #include "vtkMetaballField.h"
 #include "vtkPaperSceneSource.h"
 #include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkSurfaceTracker.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
@@ -61,29 +57,19 @@ void PaintChecker(vtkPolyData* mesh, double cell)
 }
 } // namespace
 
-TrackingView::TrackingView(const ViewerOptions& o)
+TrackingView::TrackingView(const ViewerOptions& o, surftrack_common::MessageLog* log)
+  : Log(log)
 {
-  this->Scene->SetScene(o.Scene);
-  this->Scene->SetFramesPerRevolution(o.FramesPerRevolution);
-  this->Scene->SetRevolutions(o.Revolutions);
+  const surftrack_common::SceneField wired =
+    surftrack_common::MakeSceneField(o.Scene, o.Revolutions, o.FramesPerRevolution, o.Grid);
+  this->Scene = wired.Scene;
+  this->Field = wired.Field;
   double bounds[6];
-  this->Scene->GetSuggestedBounds(bounds);
-  this->Field->SetInputConnection(this->Scene->GetOutputPort());
-  this->Field->SetModelBounds(bounds);
-  this->Field->SetThreshold(this->Scene->GetSuggestedThreshold());
-  this->Field->SetSampleDimensions(o.Grid, o.Grid, o.Grid);
+  this->Field->GetModelBounds(bounds);
 
   this->Tracker->SetInputConnection(this->Field->GetOutputPort());
   this->Tracker->SetVelocityMethod(o.Method);
-  this->Tracker->UpdateInformation();
-  vtkInformation* info = this->Tracker->GetOutputInformation(0);
-  using SDDP = vtkStreamingDemandDrivenPipeline;
-  if (!info->Has(SDDP::TIME_STEPS()) || info->Length(SDDP::TIME_STEPS()) == 0)
-  {
-    throw std::runtime_error("the scene has no time steps");
-  }
-  const double* t = info->Get(SDDP::TIME_STEPS());
-  this->Times.assign(t, t + info->Length(SDDP::TIME_STEPS()));
+  this->Times = surftrack_common::TrackerTimeSteps(this->Tracker, this->Log);
 
   // The contour of the first frame, painted, as the tracker's initial mesh: the tracker passes
   // input point arrays through, so the checker rides with the material. Normals and scalars are
@@ -178,42 +164,15 @@ TrackingView::~TrackingView() = default;
 void TrackingView::Show(int step)
 {
   const double t = this->Times[step];
-  if (!this->Tracker->UpdateTimeStep(t))
-  {
-    std::ostringstream message;
-    message << "tracking failed at time " << t;
-    throw std::runtime_error(message.str());
-  }
-  vtkPolyData* mesh = this->Tracker->GetOutput();
-  vtkDataArray* tracked = mesh->GetFieldData()->GetArray("TrackedTime");
-  if (!tracked || std::abs(tracked->GetTuple1(0) - t) > 1e-9 * (std::abs(t) + 1.0))
-  {
-    std::ostringstream message;
-    message << "tracking stopped before time " << t;
-    throw std::runtime_error(message.str());
-  }
+  vtkPolyData* mesh = surftrack_common::TrackTo(this->Tracker, t, this->Log);
   this->Step = step;
   if (step == 0)
   {
     // The tracker's first output is the painted mesh projected onto the surface: the material
-    // positions at time Times[0] = 0, which the scene's exact motion moves.
-    this->Material = vtkSmartPointer<vtkPoints>::New();
-    this->Material->SetDataTypeToDouble();
-    this->Material->DeepCopy(mesh->GetPoints());
+    // whose exact motion the scene gives.
+    this->Exact = std::make_unique<surftrack_common::ExactError>(this->Scene, t, mesh);
   }
-  vtkNew<vtkPoints> exact;
-  exact->SetDataTypeToDouble();
-  this->Scene->TransformPoints(t, this->Material, exact);
-  const vtkIdType n = std::min(mesh->GetNumberOfPoints(), exact->GetNumberOfPoints());
-  double sum = 0.0;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double x[3], e[3];
-    mesh->GetPoint(i, x);
-    exact->GetPoint(i, e);
-    sum += std::sqrt(vtkMath::Distance2BetweenPoints(x, e));
-  }
-  this->MeanError = n ? 100.0 * sum / n / this->Scene->GetBallRadius() : 0.0;
+  this->MeanError = this->Exact->Percent(this->Exact->Measure(t, mesh, false).Mean);
   this->Contour->UpdateTimeStep(t);
   this->UpdateText();
 }

@@ -22,8 +22,15 @@
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace surftrack_common
+{
+class ExactError;
+class MessageLog;
+}
 
 struct ViewerOptions;
 class vtkActor;
@@ -31,7 +38,6 @@ class vtkFlyingEdges3D;
 class vtkLookupTable;
 class vtkMetaballField;
 class vtkPaperSceneSource;
-class vtkPoints;
 class vtkPolyDataMapper;
 class vtkPolyDataNormals;
 class vtkRenderer;
@@ -42,8 +48,8 @@ class TrackingView
 {
 public:
   /// Builds the pipeline and tracks the first frame. Throws std::runtime_error when the scene
-  /// has no surface or the tracker fails.
-  explicit TrackingView(const ViewerOptions& options);
+  /// has no surface or the tracker fails (with the first VTK error kept by `log`, may be null).
+  TrackingView(const ViewerOptions& options, surftrack_common::MessageLog* log);
   ~TrackingView();
   TrackingView(const TrackingView&) = delete;
   TrackingView& operator=(const TrackingView&) = delete;
@@ -78,8 +84,9 @@ private:
   void UpdateColouring();
   void UpdateText();
 
-  vtkNew<vtkPaperSceneSource> Scene;
-  vtkNew<vtkMetaballField> Field;
+  surftrack_common::MessageLog* Log;
+  vtkSmartPointer<vtkPaperSceneSource> Scene;
+  vtkSmartPointer<vtkMetaballField> Field;
   vtkNew<vtkSurfaceTracker> Tracker;
   vtkNew<vtkFlyingEdges3D> Contour;
   vtkNew<vtkPolyDataNormals> MeshNormals;
@@ -92,10 +99,10 @@ private:
   vtkNew<vtkTextActor> Text;
   vtkNew<vtkRenderer> Renderer;
 
-  std::vector<double> Times;           // the tracker's time steps
-  vtkSmartPointer<vtkPoints> Material; // first frame's tracked points (Times[0] = 0)
-  int Step = 0;                        // index into Times of the mesh shown
-  double MeanError = 0;                // % of the ball radius
+  std::vector<double> Times;                           // the tracker's time steps
+  std::unique_ptr<surftrack_common::ExactError> Exact; // from the first frame's tracked mesh
+  int Step = 0;                                        // index into Times of the mesh shown
+  double MeanError = 0;                                // % of the ball radius
   bool ColourByChecker = false;
   std::string Note;
 };

@@ -1,6 +1,6 @@
 /**
  * ViewerOptions: the command line of surftrack_viewer (what to track, how, and whether to run
- * interactively or headless), its parser and its help text.
+ * interactively or headless), as a table (Examples/common/CommandLine.h) with its help text.
  */
 #ifndef ViewerOptions_h
 #define ViewerOptions_h
@@ -8,15 +8,7 @@
 #include "vtkPaperSceneSource.h"
 #include "vtkSurfaceTracker.h"
 
-#include <ostream>
-#include <stdexcept>
 #include <string>
-
-/// Bad command line: the program exits with status 2.
-struct UsageError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
 
 struct ViewerOptions
 {
@@ -36,17 +28,10 @@ struct ViewerOptions
   bool Headless() const { return this->Frames >= 0 || !this->Screenshot.empty(); }
 };
 
-/// Parses argv; throws UsageError on a bad command line.
-ViewerOptions ParseViewerOptions(int argc, char* argv[]);
-
-/// The --help text: options with their defaults, the keys and the mouse buttons.
-void PrintViewerUsage(std::ostream& os);
-
-/// "rotation", "translation", ... as on the command line.
-const char* SceneName(int scene);
-
-/// "normal", "total", "curvature", "rigid" as on the command line.
-const char* MethodName(int method);
+/// Parses argv into `o` (throws surftrack_common::UsageError); for --help prints the help (the
+/// options with their defaults, the keys and the mouse buttons) to stdout instead and returns
+/// false.
+bool ParseViewerOptions(int argc, char* argv[], ViewerOptions& o);
 
 /// "normal velocity", "total velocity", ... for the on-screen text.
 const char* MethodTitle(int method);

@@ -11,7 +11,9 @@
  * `xvfb-run -a` when there is no display. Exit status 1 when GLFW, the OpenGL context or the
  * tracking fails, 2 on a bad command line.
  */
+#include "CommandLine.h"
 #include "GlfwVtkWindow.h"
+#include "Messages.h"
 #include "TrackingView.h"
 #include "ViewerOptions.h"
 
@@ -190,36 +192,24 @@ int RunInteractive(GlfwVtkWindow& window, TrackingView& view)
 
 int main(int argc, char* argv[])
 {
-  ViewerOptions options;
-  try
-  {
-    options = ParseViewerOptions(argc, argv);
-  }
-  catch (const UsageError& e)
-  {
-    std::cerr << "surftrack_viewer: " << e.what() << "\n";
-    return 2;
-  }
-  if (options.Help)
-  {
-    PrintViewerUsage(std::cout);
-    return 0;
-  }
-  // Mesa's llvmpipe raises floating-point exceptions that are masked by default; a test driver
-  // or a debugger that unmasks them would crash it (SIGFPE).
-  vtkFloatingPointExceptions::Disable();
-  try
-  {
+  // VTK's messages as one line each; the errors also as they come (an interactive run does not
+  // ask for every one), and the tracking's in its failure message.
+  surftrack_common::MessageLog* log = surftrack_common::MessageLog::Install("surftrack_viewer");
+  log->EchoErrors = true;
+  return surftrack_common::RunProgram("surftrack_viewer", [&]() {
+    ViewerOptions options;
+    if (!ParseViewerOptions(argc, argv, options))
+    {
+      return 0; // --help
+    }
+    // Mesa's llvmpipe raises floating-point exceptions that are masked by default; a test
+    // driver or a debugger that unmasks them would crash it (SIGFPE).
+    vtkFloatingPointExceptions::Disable();
     // The window first: without a display, fail before the tracking's first frame.
     GlfwVtkWindow window(options.Width, options.Height, "surftrack_viewer", !options.Headless());
-    TrackingView view(options);
+    TrackingView view(options, log);
     window.GetRenderWindow()->AddRenderer(view.GetRenderer());
     view.SetNote(""); // the text size follows the window's
     return options.Headless() ? RunHeadless(options, window, view) : RunInteractive(window, view);
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "surftrack_viewer: error: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
