@@ -1,6 +1,7 @@
 # surftrack_benchmark: the cost of a tracking step against vtkFlyingEdges3D (Examples/BENCHMARK.md).
 # It times the core (SurfaceTrackingCore, linked directly for MeshTracker and its phases) and the
-# VTK filter (SurfaceTracking::Filters) on frames sampled by vtkMetaballField.
+# VTK filter (SurfaceTracking::Filters) on frames sampled by vtkMetaballField; its options through
+# the programs' option table (surftrack_common).
 add_executable(surftrack_benchmark
   surftrack_benchmark.cxx
   BenchmarkMeasures.cxx
@@ -10,6 +11,7 @@ target_link_libraries(surftrack_benchmark
   PRIVATE
     SurfaceTrackingCore
     SurfaceTracking::Filters
+    surftrack_common
     VTK::CommonCore
     VTK::CommonDataModel
     VTK::CommonExecutionModel

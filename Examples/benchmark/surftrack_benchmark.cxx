@@ -18,8 +18,10 @@
 #include "BenchmarkMeasures.h"
 #include "BenchmarkReport.h"
 #include "BenchmarkScenes.h"
+#include "CommandLine.h"
 
 #include "vtkSMPTools.h"
+#include "vtkSurfaceTracker.h"
 #include "vtkVersion.h"
 
 #include <sys/resource.h>
@@ -44,6 +46,7 @@
 namespace
 {
 using namespace surftrack_benchmark;
+using namespace surftrack_common;
 using surftrack::VelocityMethod;
 
 const char* const Usage = R"(usage: surftrack_benchmark [options]
@@ -52,45 +55,18 @@ Times one tracking step (surftrack::MeshTracker::Step on precomputed frames) per
 method, split into phases, against vtkFlyingEdges3D on the same frames, for vtkSMPTools
 backends Sequential, STDThread with 1 and with 2 threads; checks that the tracked meshes are
 identical between backends; prints tables and the targets; writes CSV.
-
-Options:
-  --quick             small configurations, 2 steps, curvature only on backends other
-                      than the last above 2000 vertices (under a minute)
-  --smoke             a few seconds: rotation-32, curvature and rigid, 2 steps; exit status 1
-                      unless every backend gives the same mesh and the filter agrees
-  --configs LIST      comma list of SCENE-N or SCENE-N-wide, SCENE rotation or balls
-                      (default: rotation-32,rotation-64,rotation-128,rotation-256,
-                      rotation-128-wide,rotation-256-wide,balls-64,balls-128,balls-256,
-                      rotation-512)
-                      SCENE-N-wide: the spacing of SCENE-N on a 2N^3 grid (same mesh)
-  --methods LIST      of normal,total,curvature,rigid (default all; curvature also runs
-                      without fairing)
-  --backends LIST     of seq, std1, std2, stdN (default seq,std1,std2); the first is the
-                      reference of the identity check, the last also runs the filter
-  --steps N           timed steps per run (default 5; 3 above 40000 vertices or from 512^3;
-                      quick 2)
-  --warmup N          untimed steps before them (default 1)
-  --full-matrix       every method on every backend (default: above 10000 vertices
-                      only curvature on backends but the last)
-  --fairing N         fairing iterations of every run, and no unfaired curvature run
-                      (default 10, and curvature also with 0)
-  --no-filter         skip the vtkSurfaceTracker runs (e.g. to profile MeshTracker::Step)
-  --no-fork           run the configurations in this process (for profilers; the peak
-                      memory is then the largest so far)
-  --csv FILE          write every row as CSV
-  --help              this text
 )";
 
-struct UsageError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
+const std::vector<std::string> DefaultConfigs = { "rotation-32", "rotation-64", "rotation-128",
+  "rotation-256", "rotation-128-wide", "rotation-256-wide", "balls-64", "balls-128", "balls-256",
+  "rotation-512" };
 
 struct Settings
 {
   std::vector<std::string> configs;
-  std::vector<VelocityMethod> methods = { VelocityMethod::Normal, VelocityMethod::TotalVelocity,
-    VelocityMethod::CurvatureInvariance, VelocityMethod::RigidCompletion };
+  std::vector<int> methods = { vtkSurfaceTracker::NORMAL_VELOCITY,
+    vtkSurfaceTracker::TOTAL_VELOCITY, vtkSurfaceTracker::CURVATURE_INVARIANCE,
+    vtkSurfaceTracker::RIGID_COMPLETION }; ///< vtkSurfaceTracker::VelocityMethods
   std::vector<Backend> backends = { { "Sequential", 1 }, { "STDThread", 1 }, { "STDThread", 2 } };
   int steps = -1;
   int warmup = 1;
@@ -100,6 +76,7 @@ struct Settings
   bool fullMatrix = false;
   bool smoke = false;
   bool quick = false;
+  bool help = false;
   std::string csv;
 };
 
@@ -118,132 +95,109 @@ std::vector<std::string> SplitList(const std::string& s)
   return out;
 }
 
-VelocityMethod ParseMethod(const std::string& name)
-{
-  for (VelocityMethod m : { VelocityMethod::Normal, VelocityMethod::TotalVelocity,
-         VelocityMethod::CurvatureInvariance, VelocityMethod::RigidCompletion })
-  {
-    if (name == MethodName(m))
-    {
-      return m;
-    }
-  }
-  throw UsageError("unknown method '" + name + "' (normal, total, curvature, rigid)");
-}
-
-Backend ParseBackend(const std::string& name)
+Backend ParseBackend(const std::string& option, const std::string& name)
 {
   if (name == "seq")
   {
     return { "Sequential", 1 };
   }
-  if (name.size() > 3 && name.compare(0, 3, "std") == 0 &&
-    name.find_first_not_of("0123456789", 3) == std::string::npos)
+  if (name.size() > 3 && name.compare(0, 3, "std") == 0)
   {
-    return { "STDThread", std::max(1, std::stoi(name.substr(3))) };
+    return { "STDThread", ParseInteger(option, name.substr(3), 1, 4096) };
   }
-  throw UsageError("unknown backend '" + name + "' (seq, std1, std2, ...)");
+  throw UsageError("unknown backend '" + name + "' for " + option + " (seq, std1, std2, ...)");
 }
 
-int PositiveInt(const std::string& option, const char* value, int minimum)
+// The option table, bound to the settings.
+void DefineOptions(CommandLine& cl, Settings& s)
 {
-  char* end = nullptr;
-  const long v = value ? std::strtol(value, &end, 10) : 0;
-  if (!value || *end != '\0' || v < minimum || v > 100000)
-  {
-    throw UsageError(option + " needs an integer >= " + std::to_string(minimum));
-  }
-  return static_cast<int>(v);
+  const Choices methods =
+    ChoicesOf(vtkSurfaceTracker::GetVelocityMethodName, vtkSurfaceTracker::RIGID_COMPLETION + 1);
+  cl.Section("Options:");
+  cl.Flag("--quick",
+    "small configurations, 2 steps, curvature only on backends other than the last above "
+    "2000 vertices (under a minute)",
+    Bind(s.quick));
+  cl.Flag("--smoke",
+    "a few seconds: rotation-32, curvature and rigid, 2 steps; exit status 1 unless every "
+    "backend gives the same mesh and the filter agrees",
+    Bind(s.smoke));
+  cl.Custom("--configs", "LIST",
+      "comma list of SCENE-N or SCENE-N-wide, SCENE rotation or balls, 16 <= N <= 2048 "
+      "(SCENE-N-wide: the spacing of SCENE-N on a 2N^3 grid, the same mesh)",
+      [&s](const std::string& option, const std::string& value) {
+        s.configs = SplitList(value);
+        for (const std::string& c : s.configs)
+        {
+          SceneConfig parsed;
+          if (!ParseConfig(c, parsed))
+          {
+            throw UsageError("bad configuration '" + c + "' for " + option +
+              " (SCENE-N or SCENE-N-wide, SCENE rotation or balls, 16 <= N <= 2048)");
+          }
+        }
+      })
+    .DefaultText([] {
+      std::string all;
+      for (const std::string& c : DefaultConfigs)
+      {
+        all += (all.empty() ? "" : ", ") + c;
+      }
+      return all;
+    }());
+  cl.ChoiceList("--methods", "LIST",
+    "of " + JoinNames(methods, ",") + " (curvature also runs without fairing)", Bind(s.methods),
+    methods);
+  cl.Custom("--backends", "LIST",
+      "of seq, std1, std2, stdN; the first is the reference of the identity check, the last "
+      "also runs the filter",
+      [&s](const std::string& option, const std::string& value) {
+        s.backends.clear();
+        for (const std::string& b : SplitList(value))
+        {
+          s.backends.push_back(ParseBackend(option, b));
+        }
+      })
+    .DefaultValue("seq,std1,std2");
+  cl.Integer("--steps", "N", "timed steps per run", Bind(s.steps), 1, 100000)
+    .DefaultText("5; 3 above 40000 vertices or from 512^3; quick 2");
+  cl.Integer("--warmup", "N", "untimed steps before them", Bind(s.warmup), 0, 100000);
+  cl.Flag("--full-matrix",
+    "every method on every backend (default: above 10000 vertices only curvature on "
+    "backends but the last)",
+    Bind(s.fullMatrix));
+  cl.Integer("--fairing", "N", "fairing iterations of every run, and no unfaired curvature run",
+      Bind(s.fairing), 0, 100000)
+    .DefaultText("10, and curvature also with 0");
+  cl.Flag("--no-filter", "skip the vtkSurfaceTracker runs (e.g. to profile MeshTracker::Step)",
+    Bind(s.filter), false);
+  cl.Flag("--no-fork",
+    "run the configurations in this process (for profilers; the peak memory is then the "
+    "largest so far)",
+    Bind(s.fork), false);
+  cl.Text("--csv", "FILE", "write every row as CSV", Bind(s.csv)).DefaultText("");
+  cl.Flag("-h, --help", "print this help and exit", Bind(s.help));
 }
 
-Settings ParseArguments(int argc, char* argv[])
+// The settings, or none when --help printed the help.
+bool ParseArguments(int argc, char* argv[], Settings& s)
 {
-  Settings s;
-  bool configsGiven = false;
-  for (int i = 1; i < argc; ++i)
+  CommandLine cl(Usage, "");
+  DefineOptions(cl, s);
+  cl.Parse(argc, argv);
+  if (s.help)
   {
-    const std::string a = argv[i];
-    auto value = [&]() -> const char* {
-      if (i + 1 >= argc)
-      {
-        throw UsageError(a + " needs a value");
-      }
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h")
-    {
-      std::cout << Usage;
-      std::exit(0);
-    }
-    else if (a == "--quick")
-    {
-      s.quick = true;
-    }
-    else if (a == "--smoke")
-    {
-      s.smoke = true;
-    }
-    else if (a == "--full-matrix")
-    {
-      s.fullMatrix = true;
-    }
-    else if (a == "--fairing")
-    {
-      s.fairing = PositiveInt(a, value(), 0);
-    }
-    else if (a == "--no-filter")
-    {
-      s.filter = false;
-    }
-    else if (a == "--no-fork")
-    {
-      s.fork = false;
-    }
-    else if (a == "--configs")
-    {
-      s.configs = SplitList(value());
-      configsGiven = true;
-    }
-    else if (a == "--methods")
-    {
-      s.methods.clear();
-      for (const std::string& m : SplitList(value()))
-      {
-        s.methods.push_back(ParseMethod(m));
-      }
-    }
-    else if (a == "--backends")
-    {
-      s.backends.clear();
-      for (const std::string& b : SplitList(value()))
-      {
-        s.backends.push_back(ParseBackend(b));
-      }
-    }
-    else if (a == "--steps")
-    {
-      s.steps = PositiveInt(a, value(), 1);
-    }
-    else if (a == "--warmup")
-    {
-      s.warmup = PositiveInt(a, value(), 0);
-    }
-    else if (a == "--csv")
-    {
-      s.csv = value();
-    }
-    else
-    {
-      throw UsageError("unknown argument '" + a + "' (see --help)");
-    }
+    cl.PrintHelp(std::cout);
+    return false;
   }
+  const bool configsGiven = cl.Given("--configs");
   if (s.smoke)
   {
     if (!configsGiven)
     {
       s.configs = { "rotation-32" };
     }
-    s.methods = { VelocityMethod::CurvatureInvariance, VelocityMethod::RigidCompletion };
+    s.methods = { vtkSurfaceTracker::CURVATURE_INVARIANCE, vtkSurfaceTracker::RIGID_COMPLETION };
     s.steps = s.steps > 0 ? s.steps : 2;
     s.fullMatrix = true;
   }
@@ -257,24 +211,13 @@ Settings ParseArguments(int argc, char* argv[])
   }
   else if (!configsGiven)
   {
-    s.configs = { "rotation-32", "rotation-64", "rotation-128", "rotation-256", "rotation-128-wide",
-      "rotation-256-wide", "balls-64", "balls-128", "balls-256", "rotation-512" };
+    s.configs = DefaultConfigs;
   }
   if (s.methods.empty() || s.backends.empty() || s.configs.empty())
   {
     throw UsageError("empty --methods, --backends or --configs");
   }
-  for (const std::string& c : s.configs)
-  {
-    SceneConfig parsed;
-    if (!ParseConfig(c, parsed))
-    {
-      throw UsageError("bad configuration '" + c +
-        "' (SCENE-N or SCENE-N-wide, SCENE rotation "
-        "or balls, 16 <= N)");
-    }
-  }
-  return s;
+  return true;
 }
 
 double PeakMegaBytes()
@@ -300,8 +243,9 @@ std::vector<Row> RunConfig(const Settings& settings, const std::string& name)
   SceneConfig config;
   ParseConfig(name, config);
   std::vector<Spec> specs;
-  for (VelocityMethod m : settings.methods)
+  for (const int value : settings.methods)
   {
+    const VelocityMethod m = static_cast<VelocityMethod>(value);
     specs.push_back({ m, settings.fairing >= 0 ? settings.fairing : 10 });
     if (m == VelocityMethod::CurvatureInvariance && settings.fairing < 0)
     {
@@ -547,11 +491,14 @@ int main(int argc, char* argv[])
   Settings settings;
   try
   {
-    settings = ParseArguments(argc, argv);
+    if (!ParseArguments(argc, argv, settings))
+    {
+      return 0;
+    }
   }
   catch (const UsageError& e)
   {
-    std::cerr << "surftrack_benchmark: " << e.what() << "\n";
+    std::cerr << "surftrack_benchmark: error: " << e.what() << " (see --help)\n";
     return 2;
   }
   std::cout << "surftrack_benchmark: " << CpuModel() << ", " << sysconf(_SC_NPROCESSORS_ONLN)
