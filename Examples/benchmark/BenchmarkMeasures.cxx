@@ -1,15 +1,13 @@
 #include "BenchmarkMeasures.h"
 
 #include "SurfaceTrackerAdapter.h"
+#include "TemporalImageSource.h"
 #include "vtkSurfaceTracker.h"
 
 #include "vtkFlyingEdges3D.h"
-#include "vtkImageAlgorithm.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkNew.h"
-#include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -47,67 +45,28 @@ double ProcessCpuMs()
     1e-3 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
-// Serves already sampled frames as a temporal vtkImageData source (no work per request but a
-// shallow copy), for the vtkSurfaceTracker runs.
-class FrameServer : public vtkImageAlgorithm
+// The already sampled frames as a temporal vtkImageData source (no work per request but a
+// shallow view), for the vtkSurfaceTracker runs.
+vtkSmartPointer<surftrack_common::TemporalImageSource> ServeFrames(const Frames& frames)
 {
-public:
-  static FrameServer* New();
-  vtkTypeMacro(FrameServer, vtkImageAlgorithm);
-  void SetFrames(const Frames* frames)
-  {
-    this->Source = frames;
-    this->Modified();
-  }
-
-protected:
-  FrameServer() { this->SetNumberOfInputPorts(0); }
-
-  int RequestInformation(
-    vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
-  {
-    vtkInformation* info = out->GetInformationObject(0);
-    const GridField& f = this->Source->fields.front();
+  auto server = vtkSmartPointer<surftrack_common::TemporalImageSource>::New();
+  server->SetTimeSteps(frames.times);
+  server->SetGridFunction([&frames](vtkInformation* info) {
+    const GridField& f = frames.fields.front();
     const auto& d = f.Dimensions();
     const int extent[6] = { 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1 };
     info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
     info->Set(vtkDataObject::ORIGIN(), f.Origin().data(), 3);
     info->Set(vtkDataObject::SPACING(), f.Spacing().data(), 3);
-    const std::vector<double>& t = this->Source->times;
-    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), t.data(), static_cast<int>(t.size()));
-    const double range[2] = { t.front(), t.back() };
-    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
     vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_DOUBLE, 1);
-    return 1;
-  }
-
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
-  {
-    vtkInformation* info = out->GetInformationObject(0);
-    const std::vector<double>& t = this->Source->times;
-    double requested = t.front();
-    if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-    {
-      requested = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-    }
-    size_t k = 0;
-    for (size_t j = 1; j < t.size(); ++j)
-    {
-      if (std::abs(t[j] - requested) < std::abs(t[k] - requested))
-      {
-        k = j;
-      }
-    }
-    vtkImageData* output = vtkImageData::GetData(out);
-    output->ShallowCopy(WrapAsImage(this->Source->fields[k]));
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t[k]);
-    return 1;
-  }
-
-private:
-  const Frames* Source = nullptr;
-};
-vtkStandardNewMacro(FrameServer);
+    return std::string();
+  });
+  server->SetFrameFunction([&frames](std::size_t index, double, vtkImageData* output) {
+    output->ShallowCopy(WrapAsImage(frames.fields[index]));
+    return std::string();
+  });
+  return server;
+}
 }
 
 std::string Backend::Label() const
@@ -204,8 +163,7 @@ FilterRun TrackWithFilter(
   const Frames& frames, VelocityMethod method, int fairingIterations, int warmup, int steps)
 {
   FilterRun run;
-  vtkNew<FrameServer> server;
-  server->SetFrames(&frames);
+  vtkSmartPointer<surftrack_common::TemporalImageSource> server = ServeFrames(frames);
   vtkNew<vtkSurfaceTracker> tracker;
   tracker->SetInputConnection(server->GetOutputPort());
   tracker->SetVelocityMethod(static_cast<int>(method));
