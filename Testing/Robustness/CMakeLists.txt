@@ -6,7 +6,8 @@ option(SURFACETRACKING_LONG_TESTS "Register the 5000-step long run (label long, 
 
 foreach (name IN ITEMS TestRobustnessBadInputCxx TestRobustnessLongRun)
   add_executable(${name} ${name}.cxx)
-  target_link_libraries(${name} PRIVATE SurfaceTracking::Filters VTK::CommonCore
+  # surftrack_common: the programs' TemporalImageSource, under the tests' FunctionSource.
+  target_link_libraries(${name} PRIVATE surftrack_common SurfaceTracking::Filters VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel)
 endforeach ()
 add_test(NAME Cxx.TestRobustnessBadInput COMMAND TestRobustnessBadInputCxx)

@@ -7,16 +7,16 @@
 #ifndef SurfaceTracking_RobustnessTestUtilities_h
 #define SurfaceTracking_RobustnessTestUtilities_h
 
+#include "TemporalImageSource.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkImageAlgorithm.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
-#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -59,25 +59,45 @@ inline bool Check(bool cond, const std::string& what)
   return cond;
 }
 
-/// A temporal vtkImageData source: point scalars "f" = Function(x, y, z, t) (stored as
-/// ScalarType), on Dimensions/Origin/Spacing, optionally changed per time by Geometry(t).
-class FunctionSource : public vtkImageAlgorithm
+/// A temporal vtkImageData source (the programs' TemporalImageSource, Examples/common): point
+/// scalars "f" = Function(x, y, z, t) (stored as ScalarType), on Dimensions/Origin/Spacing,
+/// optionally changed per time by Geometry(t); the times are SetTimeSteps' (0, 0.1, 0.2 unless
+/// set).
+class FunctionSource : public surftrack_common::TemporalImageSource
 {
 public:
   static FunctionSource* New();
-  vtkTypeMacro(FunctionSource, vtkImageAlgorithm);
+  vtkTypeMacro(FunctionSource, surftrack_common::TemporalImageSource);
 
   std::function<double(double, double, double, double)> Function;
   std::function<void(double t, std::array<int, 3>&, std::array<double, 3>&, std::array<double, 3>&)>
     Geometry;
-  std::vector<double> Times{ 0.0, 0.1, 0.2 };
   std::array<int, 3> Dimensions{ { 32, 32, 32 } };
   std::array<double, 3> Origin{ { -1.0, -1.0, -1.0 } };
   std::array<double, 3> Spacing{ { 2.0 / 31, 2.0 / 31, 2.0 / 31 } };
   int ScalarType = VTK_DOUBLE;
 
 protected:
-  FunctionSource() { this->SetNumberOfInputPorts(0); }
+  FunctionSource()
+  {
+    this->SetTimeSteps({ 0.0, 0.1, 0.2 });
+    this->SetGridFunction([this](vtkInformation* info) {
+      const std::vector<double>& times = this->GetTimeSteps();
+      std::array<int, 3> d;
+      std::array<double, 3> o, s;
+      this->GeometryAt(times.empty() ? 0.0 : times[0], d, o, s);
+      info->Set(
+        vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1);
+      info->Set(vtkDataObject::ORIGIN(), o.data(), 3);
+      info->Set(vtkDataObject::SPACING(), s.data(), 3);
+      vtkDataObject::SetPointDataActiveScalarInfo(info, this->ScalarType, 1);
+      return std::string();
+    });
+    this->SetFrameFunction([this](std::size_t, double t, vtkImageData* image) {
+      this->Sample(t, image);
+      return std::string();
+    });
+  }
 
   void GeometryAt(
     double t, std::array<int, 3>& d, std::array<double, 3>& o, std::array<double, 3>& s) const
@@ -91,43 +111,11 @@ protected:
     }
   }
 
-  int RequestInformation(
-    vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
+  void Sample(double t, vtkImageData* image) const
   {
-    vtkInformation* info = out->GetInformationObject(0);
-    std::array<int, 3> d;
-    std::array<double, 3> o, s;
-    this->GeometryAt(this->Times.empty() ? 0.0 : this->Times[0], d, o, s);
-    info->Set(
-      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1);
-    info->Set(vtkDataObject::ORIGIN(), o.data(), 3);
-    info->Set(vtkDataObject::SPACING(), s.data(), 3);
-    if (this->Times.empty())
-    {
-      info->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
-      info->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
-    }
-    else
-    {
-      info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), this->Times.data(),
-        static_cast<int>(this->Times.size()));
-      const double range[2] = { this->Times.front(), this->Times.back() };
-      info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
-    }
-    vtkDataObject::SetPointDataActiveScalarInfo(info, this->ScalarType, 1);
-    return 1;
-  }
-
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override
-  {
-    vtkInformation* info = out->GetInformationObject(0);
-    const double t = info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
-      ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
-      : 0.0;
     std::array<int, 3> d;
     std::array<double, 3> o, s;
     this->GeometryAt(t, d, o, s);
-    vtkImageData* image = vtkImageData::GetData(out);
     image->SetDimensions(d.data());
     image->SetOrigin(o.data());
     image->SetSpacing(s.data());
@@ -148,7 +136,6 @@ protected:
       }
     }
     image->GetPointData()->SetScalars(values);
-    return 1;
   }
 
 private:

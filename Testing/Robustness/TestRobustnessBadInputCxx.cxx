@@ -184,11 +184,12 @@ void OffGridMeshes()
     }
     {
       Run r;
-      r.source->Times.clear();
+      std::vector<double> times;
       for (int k = 0; k < 25; ++k)
       {
-        r.source->Times.push_back(0.05 * k);
+        times.push_back(0.05 * k);
       }
+      r.source->SetTimeSteps(times);
       r.source->Function = Ball([](double t) { return -0.2 + 1.5 * t; });
       r.tracker->SetVelocityMethod(method);
       r.SetMesh(DefaultSphere());
@@ -257,7 +258,7 @@ void GridAndTime()
   for (int change = 0; change < 3; ++change)
   {
     Run r;
-    r.source->Times = { 0.0, 0.1, 0.2, 0.3 };
+    r.source->SetTimeSteps({ 0.0, 0.1, 0.2, 0.3 });
     r.source->Geometry = [change](double t, std::array<int, 3>& d, std::array<double, 3>& o,
                            std::array<double, 3>& s) {
       if (t > 0.15)
@@ -284,7 +285,7 @@ void GridAndTime()
     { std::vector<double>{ 0.0, 0.1, 0.05, 0.2 }, std::vector<double>{ 0.0, 0.1, 0.1, 0.2 } })
   {
     Run r;
-    r.source->Times = times;
+    r.source->SetTimeSteps(times);
     r.SetMesh(DefaultSphere());
     CheckOutput("time steps not increasing", r.Update(0.2), r.mesh, false);
     Check(r.log->Has(r.log->Errors, "time steps must increase"), "bad time steps: no error");
@@ -292,7 +293,7 @@ void GridAndTime()
   for (const auto& times : { std::vector<double>{ 0.0 }, std::vector<double>{} })
   {
     Run r;
-    r.source->Times = times;
+    r.source->SetTimeSteps(times);
     r.source->Function = Ball([](double) { return -0.2; });
     r.SetMesh(DefaultSphere());
     CheckOutput("single time step", r.Update(1.0), r.mesh, false);
@@ -300,7 +301,7 @@ void GridAndTime()
   }
   {
     Run r;
-    r.source->Times = { 0.0, 0.003, 0.05, 0.06, 0.2, 0.21, 0.5 };
+    r.source->SetTimeSteps({ 0.0, 0.003, 0.05, 0.06, 0.2, 0.21, 0.5 });
     r.SetMesh(DefaultSphere());
     vtkPolyData* out = r.Update(0.5);
     CheckOutput("non-uniform time steps", out, r.mesh, false);

@@ -12,9 +12,8 @@
 //                              [--checkpoints K (10)] [--rss-limit KiB (2048; < 0: no check,
 //                              e.g. under AddressSanitizer, whose quarantine keeps freed memory)]
 #include "RobustnessTestUtilities.h"
+#include "SceneField.h"
 
-#include "vtkMetaballField.h"
-#include "vtkPaperSceneSource.h"
 #include "vtkSurfaceTracker.h"
 
 #include <algorithm>
@@ -34,22 +33,14 @@ constexpr int FramesPerRevolution = 120;
 
 struct Pipeline
 {
-  vtkNew<vtkPaperSceneSource> scene;
-  vtkNew<vtkMetaballField> field;
+  surftrack_common::SceneField wired; // the programs' scene -> field wiring (Examples/common)
   vtkNew<vtkSurfaceTracker> tracker;
 
   Pipeline(int steps, int grid, int method)
+    : wired(surftrack_common::MakeSceneField(vtkPaperSceneSource::ROTATION,
+        static_cast<double>(steps) / FramesPerRevolution, FramesPerRevolution, grid))
   {
-    this->scene->SetSceneToRotation();
-    this->scene->SetFramesPerRevolution(FramesPerRevolution);
-    this->scene->SetRevolutions(static_cast<double>(steps) / FramesPerRevolution);
-    this->field->SetInputConnection(this->scene->GetOutputPort());
-    double bounds[6];
-    this->scene->GetSuggestedBounds(bounds);
-    this->field->SetModelBounds(bounds);
-    this->field->SetSampleDimensions(grid, grid, grid);
-    this->field->SetThreshold(this->scene->GetSuggestedThreshold());
-    this->tracker->SetInputConnection(this->field->GetOutputPort());
+    this->tracker->SetInputConnection(this->wired.Field->GetOutputPort());
     this->tracker->SetVelocityMethod(method);
   }
   vtkPolyData* Track(int step)
