@@ -1,5 +1,6 @@
 #include "BenchmarkScenes.h"
 
+#include "SceneField.h"
 #include "SurfaceTrackerInput.h"
 #include "vtkMetaballField.h"
 #include "vtkPaperSceneSource.h"
@@ -150,19 +151,19 @@ double Frames::MegaBytes() const
 
 void AppendFrames(const SceneConfig& config, int first, int count, Frames& frames)
 {
-  vtkNew<vtkPaperSceneSource> paper;
-  paper->SetSceneToRotation();
-  paper->SetFramesPerRevolution(FramesPerUnitTime);
-  paper->SetRevolutions(1.0);
+  // The programs' scene -> field wiring (the rotation, one revolution); the balls scene goes
+  // through the same field (the rotation's threshold) over its own box.
+  const int n = config.Dimension();
+  const surftrack_common::SceneField wired =
+    surftrack_common::MakeSceneField(vtkPaperSceneSource::ROTATION, 1.0, FramesPerUnitTime, n);
+  vtkMetaballField* field = wired.Field;
+  const bool rotation = config.scene == "rotation";
   const std::vector<Ball> balls = BallsScene();
 
   // The scene's own box, sampled on grid^3 points, then padded by pad samples per side.
   double bounds[6];
-  if (config.scene == "rotation")
-  {
-    paper->GetSuggestedBounds(bounds);
-  }
-  else
+  field->GetModelBounds(bounds);
+  if (!rotation)
   {
     const double h = BallsHalfWidth + BallsAmplitude + BallsMaxRadius + 0.1;
     for (int a = 0; a < 3; ++a)
@@ -177,25 +178,20 @@ void AppendFrames(const SceneConfig& config, int first, int count, Frames& frame
     bounds[2 * a] -= config.pad * spacing;
     bounds[2 * a + 1] += config.pad * spacing;
   }
-  vtkNew<vtkMetaballField> field;
   field->SetModelBounds(bounds);
-  const int n = config.Dimension();
-  field->SetSampleDimensions(n, n, n);
-  field->SetThreshold(paper->GetSuggestedThreshold());
 
   for (int k = first; k < first + count; ++k)
   {
     const double t = static_cast<double>(k) / FramesPerUnitTime;
-    if (config.scene == "rotation")
+    if (rotation)
     {
-      paper->UpdateTimeStep(t);
-      field->SetInputData(paper->GetOutput());
+      field->UpdateTimeStep(t);
     }
     else
     {
       field->SetInputData(BallsAt(balls, t));
+      field->Update();
     }
-    field->Update();
     frames.fields.push_back(FieldOf(field->GetOutput()));
     frames.times.push_back(t);
     field->GetOutput()->ReleaseData(); // copied: free it before sampling the next frame
