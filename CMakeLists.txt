@@ -33,6 +33,8 @@ if (SURFACETRACKING_WRAP_PYTHON)
 endif ()
 find_package(VTK 9.2 REQUIRED COMPONENTS ${surfacetracking_vtk_components})
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Half-edge connectivity for remeshing (BSD-3; Debian libopenmesh-dev), linked privately.
+find_package(OpenMesh REQUIRED)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")

@@ -5,11 +5,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 # ParaView 5.11 with its VTK 9.2, Python and pvpython; the -dev packages its CMake files look for;
-# Eigen; GLFW for the viewer; Xvfb for rendering tests; the build tools.
+# Eigen; OpenMesh for remeshing; GLFW for the viewer; Xvfb for rendering tests; the build tools.
 packages=(paraview paraview-dev python3-paraview libeigen3-dev libglfw3-dev xvfb xauth
   cmake ninja-build g++ libopenmpi-dev libdouble-conversion-dev liblz4-dev liblzma-dev
   libexpat1-dev zlib1g-dev libpng-dev libjpeg-dev libtiff-dev libxml2-dev libglew-dev libx11-dev
-  libgl-dev libfreetype-dev libutfcpp-dev libgl2ps-dev python3-numpy)
+  libgl-dev libfreetype-dev libutfcpp-dev libgl2ps-dev python3-numpy libopenmesh-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

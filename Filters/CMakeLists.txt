@@ -5,11 +5,13 @@ add_library(SurfaceTrackingCore OBJECT
   Core/Fairing.cxx
   Core/GridField.cxx
   Core/MeshTracker.cxx
+  Core/MeshQuality.cxx
+  Core/Remesh.cxx
   Core/RigidCompletion.cxx
   Core/Velocity.cxx)
 set_target_properties(SurfaceTrackingCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(SurfaceTrackingCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
-target_link_libraries(SurfaceTrackingCore PUBLIC Eigen3::Eigen)
+target_link_libraries(SurfaceTrackingCore PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore)
 
 vtk_module_add_module(SurfaceTracking::Filters
   CLASSES
@@ -24,4 +26,5 @@ vtk_module_add_module(SurfaceTracking::Filters
     SurfaceTrackerInput.h)
 vtk_module_sources(SurfaceTracking::Filters PRIVATE $<TARGET_OBJECTS:SurfaceTrackingCore>)
 vtk_module_include(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
-vtk_module_link(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:Eigen3::Eigen>")
+vtk_module_link(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:Eigen3::Eigen>"
+  "$<BUILD_INTERFACE:OpenMeshCore>")

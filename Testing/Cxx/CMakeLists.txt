@@ -10,3 +10,15 @@ add_executable(TestSurfaceTrackerPipeline TestSurfaceTrackerPipeline.cxx)
 target_link_libraries(TestSurfaceTrackerPipeline PRIVATE SurfaceTracking::Filters VTK::CommonCore
   VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath)
 add_test(NAME Cxx.TestSurfaceTrackerPipeline COMMAND TestSurfaceTrackerPipeline)
+
+# Remeshing (Filters/Core/Remesh.h): exact rules on a plane, VTK-free.
+add_executable(TestCoreRemesh TestCoreRemesh.cxx)
+target_link_libraries(TestCoreRemesh PRIVATE SurfaceTrackingCore)
+add_test(NAME Core.TestCoreRemesh COMMAND TestCoreRemesh)
+
+# Remeshing Flying Edges contours of analytic fields: the quality targets, vertices on the
+# surface, idempotence, labels (the core with VTK's contour filter only).
+add_executable(TestRemeshQuality TestRemeshQuality.cxx)
+target_link_libraries(TestRemeshQuality PRIVATE SurfaceTrackingCore VTK::CommonCore
+  VTK::CommonDataModel VTK::FiltersCore)
+add_test(NAME Cxx.TestRemeshQuality COMMAND TestRemeshQuality)

@@ -19,7 +19,7 @@ add_executable(TestRobustnessCoreAssertions TestRobustnessCoreAssertions.cxx
   ${surftrack_core_sources})
 target_include_directories(TestRobustnessCoreAssertions PRIVATE
   "${PROJECT_SOURCE_DIR}/Filters/Core")
-target_link_libraries(TestRobustnessCoreAssertions PRIVATE Eigen3::Eigen)
+target_link_libraries(TestRobustnessCoreAssertions PRIVATE Eigen3::Eigen OpenMeshCore)
 target_compile_options(TestRobustnessCoreAssertions PRIVATE -UNDEBUG)
 add_test(NAME Core.TestRobustnessAssertions COMMAND TestRobustnessCoreAssertions)
 # Eigen's assertions on (no NDEBUG): e.g. JacobiSVD's thin U needs a dynamic column count.

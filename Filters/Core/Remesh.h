@@ -1,0 +1,142 @@
+// SurfaceTracking core: isotropic remeshing of a triangle mesh that lies on an implicit surface,
+// with every attribute carried (Botsch and Kobbelt, "A remeshing approach to multiresolution
+// modeling", SGP 2004).
+//
+// One iteration, L the target edge length:
+//  1. split every edge longer than 4/3 L at its midpoint, until none is;
+//  2. collapse every edge shorter than 4/5 L into the endpoint of higher valence (ties: the older,
+//     lower id), unless OpenMesh's topological check refuses it, it would make an edge longer than
+//     4/3 L, or it would fold a triangle (turn its normal by more than 90 degrees); a boundary
+//     vertex is only collapsed along the boundary;
+//  3. flip every interior edge whose flip brings the valences of its four vertices closer to 6 (4
+//     on the boundary), unless the flip folds a triangle or the edge separates two triangles of
+//     different categorical cell values;
+//  4. tangential relaxation: each interior vertex moves, in the tangent plane of the surface at
+//     it (the caller's normal), to the area-weighted centroid of its triangles' centroids, and no
+//     farther than its own one-ring fan (the move is halved until it lands in a fan triangle);
+//  5. projection onto the surface (the caller's callback).
+// The surface is known only through the two callbacks, so the remesher knows nothing of grids.
+//
+// Attributes. Point attributes are channels of doubles, each Linear or Nearest:
+//  - split: a Linear channel takes the mean of the two endpoints (exact for a function linear in
+//    the position); a Nearest channel (integer, categorical) the value of the older endpoint (the
+//    lower id: at the midpoint both endpoints are equally near);
+//  - collapse: the surviving vertex keeps its position and its values;
+//  - relaxation moves a vertex across the material, so its values are resampled at the new
+//    position from its fan before the move: Linear by barycentric interpolation (exact for linear
+//    functions on a plane), Nearest from the fan corner of largest barycentric weight. So a
+//    Nearest channel only ever holds values of the input: labels are never blended;
+//  - projection (a move along the normal) changes no value.
+// Cell attributes: split triangles' children inherit the parent's values. A flip replaces two
+// triangles by two others over the same quad: a Linear cell channel gives both the area-weighted
+// mean of the two old values (so the integral is kept), and a Nearest one is never flipped across
+// (its region borders stay mesh edges). Collapses delete the two triangles of the edge; the
+// others keep their values.
+// Persistent ids: every vertex has an id (TrackedPointId downstream). Kept vertices keep it, new
+// ones get fresh ids from nextId, which only grows, so an id is never reused.
+//
+// Dependency: the connectivity operations and their legality checks are OpenMesh's (RWTH Aachen,
+// BSD-3; Debian libopenmesh-dev), a well-kept half-edge library with no remesher of its own. CGAL
+// has isotropic remeshing but is GPL, which a BSD plugin cannot use; VTK has no edge collapse or
+// flip on a half-edge structure with legality checks (vtkQuadricDecimation and
+// vtkDecimatePro only coarsen and carry no attribute rules). OpenMesh is linked privately: it
+// appears in no public header.
+//
+// Threads: splits, collapses and flips are serial; relaxation and projection run over the
+// vertices with the given ParallelFor (Jacobi: each vertex reads the positions before the pass),
+// so the result does not depend on the thread count. The callbacks are called concurrently.
+#ifndef SurfaceTracking_Remesh_h
+#define SurfaceTracking_Remesh_h
+
+#include "GridField.h"
+#include "Parallel.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace surftrack
+{
+/// How a channel's values are carried when vertices or triangles are created.
+enum class ChannelMode
+{
+  Linear, ///< interpolated (floating-point arrays, texture coordinates, the tracker's arrays)
+  Nearest ///< copied, never blended (integer and categorical arrays)
+};
+
+/// A per-vertex or per-triangle attribute: #elements x components doubles, row-major.
+struct Channel
+{
+  std::string name;
+  int components = 1;
+  ChannelMode mode = ChannelMode::Linear;
+  std::vector<double> values;
+};
+
+/// A triangle mesh with its attributes. Remesh() rewrites every member consistently.
+struct SurfaceMesh
+{
+  std::vector<Vec3> points;                  ///< #V
+  std::vector<std::array<int, 3>> triangles; ///< #F, indices in [0, #V), consistently oriented
+  std::vector<Channel> pointChannels;        ///< each #V x components
+  std::vector<Channel> cellChannels;         ///< each #F x components
+  /// #V persistent ids (empty: Remesh() assigns nextId, nextId + 1, ... to the input vertices).
+  std::vector<std::int64_t> ids;
+  std::int64_t nextId = 0; ///< the next fresh id: larger than every id ever given
+  /// #V or empty: a locked vertex (nonzero) is never moved, projected or collapsed away, and its
+  /// edges are not split (e.g. a vertex the tracker stopped).
+  std::vector<char> locked;
+};
+
+/// The surface, known only through these (both called concurrently from several threads).
+struct SurfaceCallbacks
+{
+  /// Move x onto the surface; return false when there is no surface within reach (x unchanged).
+  std::function<bool(Vec3& x)> project;
+  /// The surface's unit normal at x (either orientation); false when undefined there.
+  std::function<bool(const Vec3& x, Vec3& normal)> normal;
+};
+
+struct RemeshOptions
+{
+  double targetEdgeLength = 1.0; ///< L, length units, > 0
+  int iterations = 5;            ///< Botsch-Kobbelt iterations (split, collapse, flip, relax)
+  bool flips = true;             ///< step 3
+  bool relaxation = true;        ///< step 4
+};
+
+/// What one Remesh() call did.
+struct RemeshCounts
+{
+  long splits = 0;
+  long collapses = 0;
+  long flips = 0;
+  /// Vertices whose last projection failed (they stay where relaxation put them).
+  long projectionFailures = 0;
+  /// Input triangles with a repeated vertex index, dropped.
+  long droppedTriangles = 0;
+  /// Vertices copied to keep the mesh manifold, where the input joined sheets at a vertex or an
+  /// edge (each copy is a new vertex with a fresh id).
+  long duplicatedVertices = 0;
+  /// Empty on success; otherwise what is wrong with the input, and the mesh is unchanged.
+  std::string error;
+};
+
+/// Remesh `mesh` in place towards edge length options.targetEdgeLength on the surface given by
+/// the callbacks. The input need not lie on the surface: it is projected at each iteration.
+RemeshCounts Remesh(SurfaceMesh& mesh, const RemeshOptions& options,
+  const SurfaceCallbacks& surface, const ParallelFor& parallelFor = SerialFor);
+
+/// The automatic target edge length for a field on a grid of the given mean spacing: one cell.
+/// Measured (surftrack_remesh_benchmark, Table 1, the rotation scene on 64^3): at one cell the
+/// remeshed contour has 0.97 times the Flying Edges contour's vertices (so a tracking step costs
+/// what it costs today) and lies closer to the surface between its vertices (largest first-order
+/// distance of centroids and edge midpoints 0.017 cells, against the contour's 0.030); half a
+/// cell takes 3.9 times the vertices for a field that resolves nothing finer, two cells leave
+/// 0.073 cells.
+double AutomaticEdgeLength(double meanSpacing);
+}
+
+#endif
