@@ -18,6 +18,7 @@
 #include "BenchmarkScenes.h"
 #include "MeshQuality.h"
 #include "Remesh.h"
+#include "SurfaceTrackerAdapter.h"
 
 #include <algorithm>
 #include <chrono>
@@ -101,12 +102,12 @@ void Deviation(const GridField& field, const surftrack::SurfaceMesh& m, double& 
 double StepMs(const GridField& f0, const surftrack_benchmark::Frames& frames,
   const surftrack::SurfaceMesh& m, int threads, int steps, std::vector<Vec3>* after = nullptr)
 {
-  const surftrack::MeshTracker start =
-    surftrack_benchmark::StartTracker(f0, m.points, m.triangles, true);
   const surftrack::TrackerOptions options =
     surftrack_benchmark::DefaultOptions(surftrack::VelocityMethod::RigidCompletion, 10);
+  const surftrack::MeshTracker start =
+    surftrack_benchmark::StartTracker(f0, m.points, m.triangles, options);
   const surftrack_benchmark::TrackRun run =
-    surftrack_benchmark::Track(start, frames, options, 1, steps, threads);
+    surftrack_benchmark::Track(start, frames, 1, steps, threads);
   if (after)
   {
     *after = run.points;
@@ -185,7 +186,7 @@ int main(int argc, char** argv)
     surftrack::RemeshOptions options;
     options.targetEdgeLength = cells * h;
     const Clock::time_point t0 = Clock::now();
-    surftrack::Remesh(m, options, surface0, surftrack_benchmark::SMPFor);
+    surftrack::Remesh(m, options, surface0, surftrack::adapter::SMPFor);
     const double ms = Ms(t0, Clock::now());
     double worst, mean;
     Deviation(f0, m, worst, mean);
@@ -199,7 +200,7 @@ int main(int argc, char** argv)
   surftrack::SurfaceMesh m = contour;
   surftrack::RemeshOptions initial;
   initial.targetEdgeLength = surftrack::AutomaticEdgeLength(h);
-  surftrack::Remesh(m, initial, surface0, surftrack_benchmark::SMPFor);
+  surftrack::Remesh(m, initial, surface0, surftrack::adapter::SMPFor);
   std::vector<Vec3> tracked;
   const double stepMs = StepMs(f0, frames, m, threads, steps, &tracked);
   m.points = tracked;
@@ -222,7 +223,7 @@ int main(int argc, char** argv)
       surftrack::RemeshOptions options = initial;
       options.iterations = iterations;
       const Clock::time_point t0 = Clock::now();
-      counts = surftrack::Remesh(copy, options, surface1, surftrack_benchmark::SMPFor);
+      counts = surftrack::Remesh(copy, options, surface1, surftrack::adapter::SMPFor);
       ms.push_back(Ms(t0, Clock::now()));
     }
     std::printf("| %d iteration%s | %zu | %.1f | %.0f %% | %ld | %ld | %ld |\n", iterations,
