@@ -26,20 +26,11 @@ if (BUILD_TESTING)
   add_test(NAME Benchmark.Smoke COMMAND surftrack_benchmark --quick --smoke)
 endif ()
 
-# surftrack_remesh_benchmark: remeshing's cost against a step, and the target edge length.
+# surftrack_remesh_benchmark: remeshing's cost against a step, and the target edge length
+# (Filters/Core/Remesh.h), on the same scenes and tracker start.
 add_executable(surftrack_remesh_benchmark
-  surftrack_remesh_benchmark.cxx
-  BenchmarkMeasures.cxx
-  BenchmarkScenes.cxx)
+  surftrack_remesh_benchmark.cxx BenchmarkMeasures.cxx BenchmarkScenes.cxx)
 target_link_libraries(surftrack_remesh_benchmark
-  PRIVATE
-    SurfaceTrackingCore
-    SurfaceTracking::Filters
-    VTK::CommonCore
-    VTK::CommonDataModel
-    VTK::CommonExecutionModel
-    VTK::FiltersCore)
-vtk_module_autoinit(
-  TARGETS surftrack_remesh_benchmark
-  MODULES SurfaceTracking::Filters VTK::CommonCore VTK::CommonDataModel
-          VTK::CommonExecutionModel VTK::FiltersCore)
+  PRIVATE SurfaceTrackingCore SurfaceTracking::Filters VTK::FiltersCore)
+vtk_module_autoinit(TARGETS surftrack_remesh_benchmark
+  MODULES SurfaceTracking::Filters VTK::FiltersCore)
