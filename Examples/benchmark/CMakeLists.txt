@@ -31,6 +31,6 @@ endif ()
 add_executable(surftrack_remesh_benchmark
   surftrack_remesh_benchmark.cxx BenchmarkMeasures.cxx BenchmarkScenes.cxx)
 target_link_libraries(surftrack_remesh_benchmark
-  PRIVATE SurfaceTrackingCore SurfaceTracking::Filters VTK::FiltersCore)
+  PRIVATE SurfaceTrackingCore SurfaceTracking::Filters surftrack_common VTK::FiltersCore)
 vtk_module_autoinit(TARGETS surftrack_remesh_benchmark
   MODULES SurfaceTracking::Filters VTK::FiltersCore)
