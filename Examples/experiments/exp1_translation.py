@@ -25,8 +25,7 @@ def build_parser():
 
 
 def scene_configs(args):
-    return [scenes.scene_config('translation', quick=args.quick, grid=args.grid,
-                                frames=args.frames, revolutions=args.revolutions)]
+    return scenes.configs(args, ['translation'])
 
 
 def _runs(args):

@@ -35,9 +35,7 @@ def build_parser():
 
 
 def scene_configs(args):
-    return [scenes.scene_config(s, quick=args.quick, grid=args.grid, frames=args.frames,
-                                revolutions=args.revolutions)
-            for s in args.scenes.split(',') if s]
+    return scenes.configs(args, [s for s in args.scenes.split(',') if s])
 
 
 def _runs(args):

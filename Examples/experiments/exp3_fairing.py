@@ -32,8 +32,7 @@ def build_parser():
 
 
 def scene_configs(args):
-    return [scenes.scene_config(args.scene, quick=args.quick, grid=args.grid, frames=args.frames,
-                                revolutions=args.revolutions)]
+    return scenes.configs(args, [args.scene])
 
 
 PAPER = 'curvature_paper'  # curvature invariance with the paper's equal weights

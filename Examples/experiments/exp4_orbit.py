@@ -27,8 +27,7 @@ def build_parser():
 
 
 def scene_configs(args):
-    return [scenes.scene_config('orbit', quick=args.quick, grid=args.grid, frames=args.frames,
-                                revolutions=args.revolutions)]
+    return scenes.configs(args, ['orbit'])
 
 
 def checkpoints(args):

@@ -39,8 +39,7 @@ def build_parser():
 
 
 def scene_configs(args):
-    return [scenes.scene_config(s, quick=args.quick, grid=args.grid, frames=args.frames,
-                                revolutions=args.revolutions) for s in SCENE_NAMES]
+    return scenes.configs(args, SCENE_NAMES)
 
 
 def _runs(args):

@@ -93,6 +93,12 @@ def scene_config(name, quick=False, **overrides):
     return cfg
 
 
+
+def configs(args, names):
+    """scene_config of each named scene with the sizes of the command line's args."""
+    return [scene_config(name, quick=args.quick, grid=args.grid, frames=args.frames,
+                         revolutions=args.revolutions) for name in names]
+
 def make_source(name, frames, revolutions):
     """The scene's source: a vtkPaperSceneSource, or for a warped scene a warped.WarpedBalls
     (same GetNumberOfTimeSteps / GetSuggestedBounds / GetSuggestedThreshold / TransformPoints)."""

@@ -102,6 +102,41 @@ def has(messages, *words):
     return any(all(w in m for w in words) for m in messages)
 
 
+def track_ball(t=TIMES[-1], times=TIMES, mesh=None, **properties):
+    """The moving ball (at `times`) tracked from `mesh` (default: the sphere mesh) to t:
+    (output, messages, mesh)."""
+    mesh = sphere_mesh() if mesh is None else mesh
+    tracker, msg = new_tracker(ball_source(times=times), mesh, **properties)
+    return run(tracker, t), msg, mesh
+
+
+def emptied(mesh, warnings, not_warned=()):
+    """The moving ball tracked from a mesh with no triangles to track: checks each of `warnings`
+    is given and none of `not_warned`, and that the empty output keeps every array of the mesh;
+    returns the case's summary."""
+    tracker, msg = new_tracker(ball_source(), mesh)
+    out = run(tracker)
+    for words in warnings:
+        assert has(msg.warnings, words), msg.warnings
+    for words in not_warned:
+        assert not has(msg.warnings, words), msg.warnings
+    check_empty_output_arrays(out, mesh)
+    return summary(out, msg, empty_ok=True)
+
+
+def rejected(src, mesh=None, words=(), array=None, association=0, empty=True):
+    """Runs a tracker on src (and mesh) with the field array `array` if given, checks that an
+    error holds every one of `words` and, if `empty`, that the output has no points; returns the
+    case's summary."""
+    tracker, msg = new_tracker(src, mesh)
+    if array is not None:
+        tracker.SetInputArrayToProcess(0, 0, 0, association, array)
+    out = run(tracker)
+    assert has(msg.errors, *words), msg.errors
+    assert not empty or out.GetNumberOfPoints() == 0, out.GetNumberOfPoints()
+    return summary(out, msg, empty_ok=True)
+
+
 class Case(unittest.TestCase):
     """Each test runs its case in a forked child; the case does its own checks and returns a
     summary for the table."""
@@ -146,11 +181,7 @@ class FieldInputTest(Case):
     def test_field_without_point_arrays(self):
         def case():
             src = ImageEditSource(ball(), TIMES, lambda img, t: img.GetPointData().Initialize())
-            tracker, msg = new_tracker(src)
-            out = run(tracker)
-            assert has(msg.errors, 'no point scalars'), msg.errors
-            assert out.GetNumberOfPoints() == 0
-            return summary(out, msg, empty_ok=True)
+            return rejected(src, words=['no point scalars'])
         self.run_case(case)
 
     def test_no_active_scalars(self):
@@ -173,11 +204,7 @@ class FieldInputTest(Case):
 
     def test_missing_named_array(self):
         def case():
-            tracker, msg = new_tracker(ball_source(), sphere_mesh())
-            tracker.SetInputArrayToProcess(0, 0, 0, 0, 'no_such_array')
-            out = run(tracker)
-            assert has(msg.errors, 'no point scalars'), msg.errors
-            return summary(out, msg, empty_ok=True)
+            return rejected(ball_source(), sphere_mesh(), ['no point scalars'], 'no_such_array')
         self.run_case(case)
 
     def three_components(self, active):
@@ -191,13 +218,8 @@ class FieldInputTest(Case):
                 else:
                     img.GetPointData().AddArray(v)
             src = ImageEditSource(ball(), TIMES, edit)
-            tracker, msg = new_tracker(src, sphere_mesh())
-            if not active:
-                tracker.SetInputArrayToProcess(0, 0, 0, 0, 'v3')
-            out = run(tracker)
-            assert has(msg.errors, "'v3' has 3 components; it needs 1"), msg.errors
-            assert out.GetNumberOfPoints() == 0
-            return summary(out, msg, empty_ok=True)
+            return rejected(src, sphere_mesh(), ["'v3' has 3 components; it needs 1"],
+                            None if active else 'v3')
         return case
 
     def test_three_component_scalars_active(self):
@@ -216,11 +238,7 @@ class FieldInputTest(Case):
                     a.SetValue(i, 'x%d' % i)
                 img.GetPointData().AddArray(a)
             src = ImageEditSource(ball(), TIMES, edit)
-            tracker, msg = new_tracker(src, sphere_mesh())
-            tracker.SetInputArrayToProcess(0, 0, 0, 0, 'labels')
-            out = run(tracker)
-            assert has(msg.errors, 'no point scalars'), msg.errors
-            return summary(out, msg, empty_ok=True)
+            return rejected(src, sphere_mesh(), ['no point scalars'], 'labels')
         self.run_case(case)
 
     # Bug 2 of docs/ROBUSTNESS.md, fixed: an array whose tuple count is not the grid's point
@@ -234,12 +252,7 @@ class FieldInputTest(Case):
                 c.Fill(1.0)
                 img.GetCellData().SetScalars(c)
             src = ImageEditSource(ball(), TIMES, edit)
-            tracker, msg = new_tracker(src, sphere_mesh())
-            tracker.SetInputArrayToProcess(0, 0, 0, 1, 'c')  # cell association
-            out = run(tracker)
-            assert has(msg.errors, "'c'"), msg.errors
-            assert out.GetNumberOfPoints() == 0
-            return summary(out, msg, empty_ok=True)
+            return rejected(src, sphere_mesh(), ["'c'"], 'c', association=1)  # cell data
         self.run_case(case)
 
     def test_numeric_types(self):
@@ -281,19 +294,13 @@ class FieldInputTest(Case):
     def test_grid_too_small(self):
         def case():
             src = ball_source(dims=(5, 32, 32), spacing=(0.5, 2 / 31, 2 / 31))
-            tracker, msg = new_tracker(src, sphere_mesh())
-            out = run(tracker)
-            assert has(msg.errors, 'at least 6 points'), msg.errors
-            return summary(out, msg, empty_ok=True)
+            return rejected(src, sphere_mesh(), ['at least 6 points'])
         self.run_case(case)
 
     def test_flat_image(self):
         def case():
             src = ball_source(dims=(32, 32, 1), spacing=(2 / 31, 2 / 31, 1.0), origin=(-1, -1, 0))
-            tracker, msg = new_tracker(src)
-            out = run(tracker)
-            assert has(msg.errors, 'at least 6 points'), msg.errors
-            return summary(out, msg, empty_ok=True)
+            return rejected(src, words=['at least 6 points'])
         self.run_case(case)
 
     def test_oriented_image(self):
@@ -304,10 +311,7 @@ class FieldInputTest(Case):
             m.SetElement(1, 0, 1.0)
             m.SetElement(1, 1, 0.0)
             src = ImageEditSource(ball(), TIMES, lambda img, t: img.SetDirectionMatrix(m))
-            tracker, msg = new_tracker(src, sphere_mesh())
-            out = run(tracker)
-            assert has(msg.errors, 'oriented images'), msg.errors
-            return summary(out, msg, empty_ok=True)
+            return rejected(src, sphere_mesh(), ['oriented images'])
         self.run_case(case)
 
     def test_zero_and_negative_spacing(self):
@@ -315,10 +319,8 @@ class FieldInputTest(Case):
             for spacing in ((0.0, 2 / 31, 2 / 31), (-2 / 31, 2 / 31, 2 / 31)):
                 src = ball_source(spacing=spacing, origin=(1, -1, -1) if spacing[0] < 0 else
                                   (-1, -1, -1))
-                tracker, msg = new_tracker(src, sphere_mesh())
-                out = run(tracker)
-                assert has(msg.errors, 'positive spacing'), (spacing, msg.errors)
-            return summary(out, msg, empty_ok=True)
+                result = rejected(src, sphere_mesh(), ['positive spacing'])
+            return result
         self.run_case(case)
 
 
@@ -432,9 +434,7 @@ class TimeTest(Case):
     def test_non_uniform_times(self):
         def case():
             times = [0.0, 0.003, 0.05, 0.06, 0.2, 0.21, 0.5]
-            mesh = sphere_mesh()
-            tracker, msg = new_tracker(ball_source(times=times), mesh)
-            out = run(tracker, 0.5)
+            out, msg, mesh = track_ball(0.5, times)
             s = summary(out, msg, mesh)
             assert not msg.errors and not msg.warnings, (msg.errors, msg.warnings)
             assert abs(s['tracked_time'] - 0.5) < 1e-12
@@ -444,10 +444,7 @@ class TimeTest(Case):
 
     def test_decreasing_times(self):
         def case():
-            mesh = sphere_mesh()
-            tracker, msg = new_tracker(ball_source(times=[0, 0.1, 0.05, 0.2]),
-                                       mesh)
-            out = run(tracker, 0.2)
+            out, msg, mesh = track_ball(0.2, [0, 0.1, 0.05, 0.2])
             assert has(msg.errors, 'time steps must increase', 'stops at time 0.1'), msg.errors
             s = summary(out, msg, mesh)
             assert abs(s['tracked_time'] - 0.1) < 1e-12, s['tracked_time']
@@ -456,10 +453,7 @@ class TimeTest(Case):
 
     def test_repeated_time(self):
         def case():
-            mesh = sphere_mesh()
-            tracker, msg = new_tracker(ball_source(times=[0, 0.1, 0.1, 0.2]),
-                                       mesh)
-            out = run(tracker, 0.2)
+            out, msg, mesh = track_ball(0.2, [0, 0.1, 0.1, 0.2])
             assert has(msg.errors, 'time steps must increase'), msg.errors
             return summary(out, msg, mesh)
         self.run_case(case)
@@ -478,9 +472,7 @@ class TimeTest(Case):
 
     def test_start_time_after_the_last_step(self):
         def case():
-            mesh = sphere_mesh()
-            tracker, msg = new_tracker(ball_source(), mesh, StartTime=7.0)
-            out = run(tracker, 10.0)
+            out, msg, mesh = track_ball(10.0, StartTime=7.0)
             s = summary(out, msg, mesh)
             assert s['tracked_time'] == 0.2
             return s
@@ -491,12 +483,7 @@ class TimeTest(Case):
 class MeshTest(Case):
     def test_empty_mesh(self):
         def case():
-            mesh = labelled(vtkPolyData())
-            tracker, msg = new_tracker(ball_source(), mesh)
-            out = run(tracker)
-            assert has(msg.warnings, 'surface input is empty'), msg.warnings
-            check_empty_output_arrays(out, mesh)
-            return summary(out, msg, empty_ok=True)
+            return emptied(labelled(vtkPolyData()), ['surface input is empty'])
         self.run_case(case)
 
     def test_points_without_cells(self):
@@ -504,11 +491,7 @@ class MeshTest(Case):
             mesh = sphere_mesh()
             mesh.SetPolys(vtkCellArray())
             mesh.GetCellData().Initialize()
-            tracker, msg = new_tracker(ball_source(), mesh)
-            out = run(tracker)
-            assert has(msg.warnings, 'surface input is empty'), msg.warnings
-            check_empty_output_arrays(out, mesh)
-            return summary(out, msg, empty_ok=True)
+            return emptied(mesh, ['surface input is empty'])
         self.run_case(case)
 
     def test_only_vertices_and_lines(self):
@@ -523,14 +506,9 @@ class MeshTest(Case):
                 lines.InsertNextCell(2, [i, i + 1])
             poly.SetVerts(verts)
             poly.SetLines(lines)
-            poly = labelled(poly)
-            tracker, msg = new_tracker(ball_source(), poly)
-            out = run(tracker)
-            assert has(msg.warnings, 'vertex or line cells'), msg.warnings
-            assert has(msg.warnings, 'no triangles'), msg.warnings
-            assert not has(msg.warnings, 'triangulated'), msg.warnings  # no polygons given
-            check_empty_output_arrays(out, poly)
-            return summary(out, msg, empty_ok=True)
+            # No polygons given: nothing is said to be triangulated.
+            return emptied(labelled(poly), ['vertex or line cells', 'no triangles'],
+                           ['triangulated'])
         self.run_case(case)
 
     def test_mixed_cells_verts_lines_polygons_strips(self):
@@ -559,8 +537,7 @@ class MeshTest(Case):
             mesh.SetPolys(polys)
             mesh = labelled(mesh)
             assert mesh.GetNumberOfStrips() > 0 and n == mesh.GetNumberOfPoints()
-            tracker, msg = new_tracker(ball_source(), mesh)
-            out = run(tracker)
+            out, msg, _ = track_ball(mesh=mesh)
             assert has(msg.warnings, 'vertex or line cells'), msg.warnings
             assert has(msg.warnings, 'triangulated'), msg.warnings
             s = summary(out, msg, mesh)
@@ -579,8 +556,7 @@ class MeshTest(Case):
             cube.SetZLength(0.9)
             cube.Update()
             mesh = labelled(cube.GetOutput())
-            tracker, msg = new_tracker(ball_source(), mesh)
-            out = run(tracker)
+            out, msg, _ = track_ball(mesh=mesh)
             assert has(msg.warnings, 'triangulated'), msg.warnings
             s = summary(out, msg, mesh)
             assert out.GetNumberOfCells() == 12
@@ -592,8 +568,7 @@ class MeshTest(Case):
             X, tris = sphere_arrays(sphere_mesh())
             soup = np.array([X[i] for t in tris for i in t])
             mesh = mesh_from(soup, [[3 * k, 3 * k + 1, 3 * k + 2] for k in range(len(tris))])
-            tracker, msg = new_tracker(ball_source(), mesh)
-            out = run(tracker)
+            out, msg, _ = track_ball(mesh=mesh)
             s = summary(out, msg, mesh)
             assert abs(mean_dx(out) - SPEED * 0.2) < 0.005, mean_dx(out)
             # Copies of one point move alike (the same field, the same velocity).
@@ -613,8 +588,7 @@ class MeshTest(Case):
                                [[5.0, 5.0, 5.0], [0.95, 0.0, 0.0]],  # outside, near the edge
                                [[np.nan, 0.0, 0.0], [0.0, np.inf, 0.0]]])
             mesh = mesh_from(np.vstack([X, extra]), tris)
-            tracker, msg = new_tracker(ball_source(), mesh)
-            out = run(tracker)
+            out, msg, _ = track_ball(mesh=mesh)
             s = summary(out, msg, mesh)
             assert out.GetNumberOfPoints() == len(X) + len(extra)
             assert has(msg.warnings, 'non-finite coordinates'), msg.warnings
@@ -635,8 +609,7 @@ class MeshTest(Case):
             c = tris[100][0]
             extra += [[c, len(X), len(X) + 1], [c, len(X) + 2, len(X)]]
             mesh = mesh_from(Xn, tris + extra)
-            tracker, msg = new_tracker(ball_source(), mesh)
-            out = run(tracker)
+            out, msg, _ = track_ball(mesh=mesh)
             s = summary(out, msg, mesh)
             assert abs(mean_dx(out) - SPEED * 0.2) < 0.01, mean_dx(out)
             return s
@@ -648,8 +621,7 @@ class MeshTest(Case):
             for name, center, radius in (('inside', (-0.2, 0, 0), 0.05),
                                          ('outside', (-0.2, 0, 0), 0.78)):
                 mesh = sphere_mesh(center, radius)
-                tracker, msg = new_tracker(ball_source(), mesh)
-                out = run(tracker)
+                out, msg, _ = track_ball(mesh=mesh)
                 s = summary(out, msg, mesh)
                 r = np.linalg.norm(points_of(out) - [-0.2 + SPEED * 0.2, 0, 0], axis=1)
                 # Status 0, or 3 with rigid completion (the default): on a sphere the rows of a
@@ -665,8 +637,7 @@ class MeshTest(Case):
     def test_mesh_outside_the_grid(self):
         def case():
             mesh = sphere_mesh((3.0, 0, 0), 0.6)
-            tracker, msg = new_tracker(ball_source(), mesh)
-            out = run(tracker)
+            out, msg, _ = track_ball(mesh=mesh)
             s = summary(out, msg, mesh)
             assert s['status'] == {1: mesh.GetNumberOfPoints()}, s['status']
             np.testing.assert_array_equal(points_of(out), points_of(mesh))
@@ -800,8 +771,7 @@ class MeshTest(Case):
             results = {}
             for bad in ([0, 1, len(X)], [0, 1, len(X) + 100000], [0, 1, -1]):
                 mesh = mesh_from(X, tris + [bad])
-                tracker, msg = new_tracker(ball_source(), mesh)
-                out = run(tracker)
+                out, msg, _ = track_ball(mesh=mesh)
                 s = summary(out, msg, mesh, empty_ok=True)
                 # The triangle is dropped with a warning; the rest is tracked.
                 assert any('do not exist' in m for m in msg.warnings + msg.errors), \
@@ -933,9 +903,7 @@ class ParameterTest(Case):
     # collapsed near the maximum and were reported tracked, with no message.
     def test_iso_value_above_the_field_maximum(self):
         def case():
-            mesh = sphere_mesh()
-            tracker, msg = new_tracker(ball_source(), mesh, IsoValue=5.0)
-            out = run(tracker)
+            out, msg, mesh = track_ball(IsoValue=5.0)
             s = summary(out, msg, mesh)
             status = vtk_to_numpy(out.GetPointData().GetArray('Status'))
             d = np.abs(vtk_to_numpy(out.GetPointData().GetArray('SurfaceDistance')))
