@@ -513,13 +513,8 @@ class MeshTest(Case):
 
     def test_mixed_cells_verts_lines_polygons_strips(self):
         def case():
-            sphere = vtkSphereSource()
-            sphere.SetCenter(-0.2, 0, 0)
-            sphere.SetRadius(0.6)
-            sphere.SetThetaResolution(16)
-            sphere.SetPhiResolution(16)
             strip = vtkStripper()
-            strip.SetInputConnection(sphere.GetOutputPort())
+            strip.SetInputData(sphere_mesh())
             strip.Update()
             mesh = vtkPolyData()
             mesh.DeepCopy(strip.GetOutput())
@@ -705,9 +700,7 @@ class MeshTest(Case):
             mesh = sphere_mesh((0.75, 0.75, 0.6), 0.1)
             results = {}
             for method in range(4):
-                tracker, msg = new_tracker(ball_source(), mesh,
-                                           VelocityMethod=method)
-                out = run(tracker)
+                out, msg, _ = track_ball(mesh=mesh, VelocityMethod=method)
                 s = summary(out, msg, mesh)
                 results[method] = s['status']
                 assert s['status'] == {2: mesh.GetNumberOfPoints()}, (method, s['status'])
@@ -721,9 +714,7 @@ class MeshTest(Case):
             mesh = sphere_mesh((0.4, 0, 0), 0.6)
             results = {}
             for method in range(4):
-                tracker, msg = new_tracker(ball_source(), mesh,
-                                           VelocityMethod=method)
-                out = run(tracker)
+                out, msg, _ = track_ball(mesh=mesh, VelocityMethod=method)
                 results[method] = summary(out, msg, mesh)['status']
             return dict(summary(out, msg, mesh), by_method=results)
         self.run_case(case)
@@ -741,9 +732,7 @@ class MeshTest(Case):
             mesh = mesh_from(Xn, tris + extra)
             results = {}
             for method in range(4):
-                tracker, msg = new_tracker(ball_source(), mesh,
-                                           VelocityMethod=method)
-                out = run(tracker)
+                out, msg, _ = track_ball(mesh=mesh, VelocityMethod=method)
                 s = summary(out, msg, mesh)
                 results[method] = s['status']
                 assert abs(mean_dx(out) - expected_dx(method)) < 0.005, (method, mean_dx(out))
@@ -755,9 +744,7 @@ class MeshTest(Case):
             X = np.tile([[-0.2 + 0.5744, 0.0, 0.0]], (10, 1))
             mesh = mesh_from(X, [[0, 1, 2], [2, 3, 4], [5, 6, 7], [7, 8, 9], [9, 0, 5]])
             for method in range(4):
-                tracker, msg = new_tracker(ball_source(), mesh,
-                                           VelocityMethod=method)
-                out = run(tracker)
+                out, msg, _ = track_ball(mesh=mesh, VelocityMethod=method)
                 s = summary(out, msg, mesh)
             return s
         self.run_case(case)
@@ -829,8 +816,7 @@ class ParameterTest(Case):
                 out = run(tracker)
                 results[method] = summary(out, msg, mesh)['status']
             # Only the level-set row negative: the rest still determine the motion.
-            tracker, msg = new_tracker(ball_source(), mesh, LevelSetWeight=-1.0)
-            out = run(tracker)
+            out, msg, _ = track_ball(mesh=mesh, LevelSetWeight=-1.0)
             s = summary(out, msg, mesh)
             return dict(s, all_zero_by_method=results)
         self.run_case(case)
@@ -873,8 +859,7 @@ class ParameterTest(Case):
         def case():
             mesh = sphere_mesh(resolution=10)
             for iso in (float('nan'), float('inf'), -float('inf')):
-                tracker, msg = new_tracker(ball_source(), mesh, IsoValue=iso)
-                out = run(tracker)
+                out, msg, _ = track_ball(mesh=mesh, IsoValue=iso)
                 s = summary(out, msg, mesh, empty_ok=True)
                 assert msg.errors, (iso, 'no message')
             return s
@@ -891,9 +876,7 @@ class ParameterTest(Case):
                 summary(out, msg, empty_ok=True)
                 mesh = sphere_mesh()
                 for method in range(4):
-                    tracker, msg = new_tracker(ball_source(), mesh,
-                                               IsoValue=iso, VelocityMethod=method)
-                    out = run(tracker)
+                    out, msg, _ = track_ball(mesh=mesh, IsoValue=iso, VelocityMethod=method)
                     s = summary(out, msg, mesh)
                     results['%g/%d' % (iso, method)] = s['status']
             return dict(s, by_iso=results)
@@ -920,8 +903,7 @@ class ParameterTest(Case):
         def case():
             mesh = sphere_mesh()
             for name, value in (('CompletionThreshold', 0.0), ('NeighbourhoodRadius', 1e3)):
-                tracker, msg = new_tracker(ball_source(), mesh, VelocityMethod=3, **{name: value})
-                out = run(tracker)
+                out, msg, _ = track_ball(mesh=mesh, VelocityMethod=3, **{name: value})
                 s = summary(out, msg, mesh)
                 assert 1 not in s['status'], (name, s['status'])
             return s
