@@ -45,13 +45,10 @@ def runs(args):
 
 
 def report(args, results):
-    folder = os.path.join(args.out, NAME)
-    os.makedirs(folder, exist_ok=True)
+    folder = runner.folder(args, NAME)
     rows, table = [], []
     series = {}
-    for fair, m, run in _runs(args):
-        r = runner.get(results, run)
-        s = runner.summary(r)
+    for (fair, m), r, s in runner.summarised(results, _runs(args)):
         series[(fair, m)] = r
         rows.append([m, fair, r['n_vertices'], s['mean'], s['max'], s['mean_rev'], s['max_rev'],
                      float(r['min_angle'][0]), s['min_angle'], float(r['min_angle_p1'][0]),

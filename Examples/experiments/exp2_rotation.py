@@ -71,13 +71,10 @@ def render_scene(results_by_method, path, title_suffix='', panel_size=(280, 250)
 
 
 def report(args, results):
-    folder = os.path.join(args.out, NAME)
-    os.makedirs(folder, exist_ok=True)
+    folder = runner.folder(args, NAME)
     rows, table = [], []
     by_scene = {}
-    for scene, m, run in _runs(args):
-        r = runner.get(results, run)
-        s = runner.summary(r)
+    for (scene, m), r, s in runner.summarised(results, _runs(args)):
         by_scene.setdefault(scene, {})[m] = r
         rows.append([scene, m, r['n_vertices'], 'x'.join(map(str, r['dims'])), s['mean'],
                      s['max'], s['rev'], s['mean_rev'], s['max_rev'], s['ms']])

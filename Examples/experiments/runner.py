@@ -270,6 +270,20 @@ def get(results, run):
     return results[key(run)]
 
 
+def summarised(results, labelled_runs):
+    """For each (label..., run) of an experiment's runs: (labels, result, summary(result))."""
+    for *labels, run in labelled_runs:
+        r = get(results, run)
+        yield tuple(labels), r, summary(r)
+
+
+def folder(args, name):
+    """The experiment's output folder under --out, created."""
+    path = os.path.join(args.out, name)
+    os.makedirs(path, exist_ok=True)
+    return path
+
+
 # --- summaries -------------------------------------------------------------------------------
 def whole_revolution_index(r, rev=None):
     """Index of the frame at whole revolution `rev` (default: the last whole revolution; the
