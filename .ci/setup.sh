@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 # ParaView 5.11 with its VTK 9.2, Python and pvpython; the -dev packages its CMake files look for;
 # Eigen; OpenMesh for remeshing; GLFW for the viewer; Xvfb for rendering tests; the build tools.
 packages=(paraview paraview-dev python3-paraview libeigen3-dev libglfw3-dev xvfb xauth
-  cmake ninja-build g++ libopenmpi-dev libdouble-conversion-dev liblz4-dev liblzma-dev
+  cmake ninja-build g++ libopenmpi-dev openmpi-bin libdouble-conversion-dev liblz4-dev liblzma-dev
   libexpat1-dev zlib1g-dev libpng-dev libjpeg-dev libtiff-dev libxml2-dev libglew-dev libx11-dev
   libgl-dev libfreetype-dev libutfcpp-dev libgl2ps-dev python3-numpy libopenmesh-dev)
 missing=()

@@ -68,6 +68,52 @@ vtkMTimeType UpstreamMTime(vtkAlgorithm* alg)
   }
   return m;
 }
+
+// Asks an input for all of its data: piece 0 of 1 without ghost levels and, for structured data,
+// the whole extent.
+void WholeRequest(vtkInformation* info)
+{
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+}
+
+// Why an image is not the whole grid, as a message (empty when it covers the whole extent, or
+// when the pipeline gives no whole extent to compare with).
+std::string MissingExtent(vtkImageData* image, vtkInformation* info)
+{
+  if (!image || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    return {};
+  }
+  const int* whole = info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
+  const int* ext = image->GetExtent();
+  bool covers = true;
+  for (int a = 0; a < 3; ++a)
+  {
+    covers = covers && ext[2 * a] <= whole[2 * a] && ext[2 * a + 1] >= whole[2 * a + 1];
+  }
+  if (covers)
+  {
+    return {};
+  }
+  std::string message = "the field input is a piece of the grid (extent";
+  for (int k = 0; k < 6; ++k)
+  {
+    message += " " + std::to_string(ext[k]);
+  }
+  message += " of the whole extent";
+  for (int k = 0; k < 6; ++k)
+  {
+    message += " " + std::to_string(whole[k]);
+  }
+  return message + "): the tracker needs the whole grid, and its upstream did not give it";
+}
 }
 
 struct vtkSurfaceTracker::Internals
@@ -86,6 +132,12 @@ struct vtkSurfaceTracker::Internals
   std::vector<Vec3> InputPoints;          // positions as given, for Displacement
   double TrackedTime = 0.0;
   bool Stopped = false; // tracking cannot go on (bad frame); the mesh stays where it is
+  // The output piece of this request. With several pieces, piece 0 gathers the whole field and
+  // tracks the whole mesh; the other pieces are empty (docs/PARALLEL.md).
+  int Piece = 0;
+  int NumberOfPieces = 1;
+  int WarnedPieces = 1; // the number of pieces the gathering was last reported for
+  bool EmptyPiece() const { return this->NumberOfPieces > 1 && this->Piece != 0; }
 
   double TimeOf(int index) const { return this->TimeSteps.empty() ? 0.0 : this->TimeSteps[index]; }
   int LastIndex() const { return std::max(0, static_cast<int>(this->TimeSteps.size()) - 1); }
@@ -203,6 +255,38 @@ int vtkSurfaceTracker::RequestUpdateExtent(
   Internals& in = *this->Internal;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* surfaceInfo =
+    this->GetNumberOfInputConnections(1) ? inputVector[1]->GetInformationObject(0) : nullptr;
+
+  if (!in.Continuing)
+  {
+    const bool pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+    in.NumberOfPieces =
+      pieces ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) : 1;
+    in.Piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+      ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
+      : 0;
+  }
+  // Every piece asks for the whole surface (the other pieces only for its arrays, so that their
+  // empty outputs have the same arrays as piece 0's).
+  if (surfaceInfo)
+  {
+    WholeRequest(surfaceInfo);
+  }
+  if (in.EmptyPiece())
+  {
+    // Nothing to track here: one pass at the requested time, on this piece of the field, and
+    // the tracking state (piece 0's, when the pieces run in one process) is left alone.
+    if (!in.TimeSteps.empty() && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    {
+      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(),
+        outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+    }
+    return 1;
+  }
+  // The tracker needs the whole grid: piece 0 of 1, no ghosts (readers split by pieces, image
+  // algorithms by extent).
+  WholeRequest(inInfo);
 
   if (!in.Continuing)
   {
@@ -247,9 +331,9 @@ int vtkSurfaceTracker::RequestUpdateExtent(
   if (!in.TimeSteps.empty())
   {
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), in.TimeOf(in.RequestedIndex));
-    if (this->GetNumberOfInputConnections(1))
+    if (surfaceInfo)
     {
-      inputVector[1]->GetInformationObject(0)->Set(
+      surfaceInfo->Set(
         vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP(), in.TimeOf(in.StartIndex));
     }
   }
@@ -313,6 +397,16 @@ void EmptyOutput(vtkPolyData* output, vtkPolyData* surface)
   }
   AddTrackerArrays(output->GetPointData(), 0);
 }
+
+// The output's time: the requested one.
+void SetDataTime(vtkPolyData* output, vtkInformation* outInfo)
+{
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
+      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+  }
+}
 }
 
 //------------------------------------------------------------------------------
@@ -338,9 +432,22 @@ int vtkSurfaceTracker::RequestData(
     return 0;
   };
 
+  if (in.EmptyPiece())
+  {
+    // Piece 0 tracks the whole mesh (the warning is its); this piece is empty, with its arrays.
+    EmptyOutput(output, surface);
+    finish();
+    SetDataTime(output, outputVector->GetInformationObject(0));
+    return 1;
+  }
   if (!std::isfinite(this->IsoValue))
   {
     return fail("the iso value is not finite");
+  }
+  const std::string partial = MissingExtent(image, inputVector[0]->GetInformationObject(0));
+  if (!partial.empty())
+  {
+    return fail(partial);
   }
   vtkDataArray* scalars = image ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
   std::string error;
@@ -380,6 +487,15 @@ int vtkSurfaceTracker::RequestData(
     return 1;
   }
   finish();
+  if (in.NumberOfPieces > 1 && in.WarnedPieces != in.NumberOfPieces)
+  {
+    // Said once per tracking run and number of pieces.
+    vtkWarningMacro(<< "the output is asked for in " << in.NumberOfPieces
+                    << " pieces, and distributed tracking does not support this configuration: "
+                       "piece 0 reads the whole field and tracks the whole mesh, the other "
+                       "pieces are empty (docs/PARALLEL.md)");
+    in.WarnedPieces = in.NumberOfPieces;
+  }
   this->FillOutput(output, outputVector->GetInformationObject(0));
   return 1;
 }
@@ -428,6 +544,7 @@ bool vtkSurfaceTracker::StartTracking(
   {
     vtkWarningMacro("the field has a single time step: the output is the initial mesh");
   }
+  in.WarnedPieces = 1;
   return true;
 }
 
@@ -502,11 +619,7 @@ void vtkSurfaceTracker::FillOutput(vtkPolyData* output, vtkInformation* outInfo)
   tracked->SetName("TrackedTime");
   tracked->InsertNextValue(in.TrackedTime);
   output->GetFieldData()->AddArray(tracked);
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
-      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
-  }
+  SetDataTime(output, outInfo);
 }
 
 //------------------------------------------------------------------------------

@@ -33,6 +33,10 @@
  * The state is kept: a later request continues from the cached step; an earlier one, a change of
  * an input or of a parameter, or ResetCache() starts again from StartTime.
  *
+ * Pieces (MPI, streaming): asked for its output in several pieces, the filter gathers: piece 0
+ * reads the whole field and tracks the whole mesh, exactly as one piece would, and warns that it
+ * does; the other pieces are empty, with every array (docs/PARALLEL.md).
+ *
  * Output point arrays (added to every array of the input mesh): Velocity (3), NormalSpeed (along
  * the outward normal -grad f/|grad f|, i.e. fields larger inside, as metaballs and densities),
  * Residual (least-squares residual, velocity units), Determinacy (sigma_min/sigma_max of the

@@ -1,0 +1,66 @@
+"""Plain VTK under MPI (mpirun -np N pvbatch --symmetric: every rank runs this script, and the
+global controller is ParaView's vtkMPIController): on each rank a vtkSurfaceTracker on ParaView's
+PVD reader class asks for its piece (UpdateTimeStep(t, rank, N, 0)); the pieces are sent to rank 0
+through the controller, which compares their union with a serial run of its own (piece 0 of 1):
+the same number of points, every point within 1e-9, every point array equal.
+
+Usage: mpirun -np N pvbatch --symmetric TestParallelController.py SCENE [SCENE ...]"""
+import os
+import sys
+import tempfile
+
+from paraview.modules.vtkPVVTKExtensionsIOCore import vtkPVDReader
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+
+import parallel_utils as pu
+from surfacetracking import vtkSurfaceTracker
+
+controller = vtkMultiProcessController.GetGlobalController()
+assert controller is not None and controller.IsA('vtkMPIController'), 'needs pvbatch under MPI'
+rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+base = os.environ.get('SURFACETRACKING_TEST_OUTPUT', tempfile.gettempdir())
+TAG = 4711
+failures = []
+
+for name in sys.argv[1:]:
+    folder = os.path.join(base, 'parallel-controller-%s-np%d' % (name, ranks))
+    if rank == 0:
+        pu.write_series(name, folder)
+    controller.Barrier()  # the series is written before any rank reads it
+    pvd = os.path.join(folder, 'field.pvd')
+    reader = vtkPVDReader()
+    reader.SetFileName(pvd)
+    reader.UpdateInformation()
+    times = list(reader.GetOutputInformation(0).Get(SDDP.TIME_STEPS()))
+    tracker = vtkSurfaceTracker()
+    tracker.SetInputConnection(reader.GetOutputPort())
+    tracker.UpdateTimeStep(times[-1], rank, ranks, 0)
+    piece = vtkPolyData()
+    piece.DeepCopy(tracker.GetOutput())
+    if rank != 0:
+        controller.Send(piece, 0, TAG)
+        continue
+    append = vtkAppendPolyData()
+    append.AddInputData(piece)
+    received = []
+    for source in range(1, ranks):
+        other = vtkPolyData()
+        controller.Receive(other, source, TAG)
+        received.append(other)
+        append.AddInputData(other)
+    append.Update()
+    whole = append.GetOutput()
+    problems = pu.compare(whole, pu.serial_reference(pvd, times[-1]))
+    print('%s, %d ranks, pieces of %s points: %s'
+          % (name, ranks, '+'.join(str(p.GetNumberOfPoints()) for p in [piece] + received),
+             'FAILED: ' + '; '.join(problems) if problems else 'equal to serial'))
+    failures += ['%s: %s' % (name, p) for p in problems]
+
+sys.stdout.flush()
+if rank == 0 and failures:
+    raise SystemExit('FAILED:\n  ' + '\n  '.join(failures))
+if rank == 0:
+    print('passed')

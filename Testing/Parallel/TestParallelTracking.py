@@ -1,0 +1,49 @@
+"""pvbatch under mpirun (any number of ranks, also 1): the Surface Tracker proxy on a .pvd series
+read by ParaView's own reader, which splits the grid between the ranks, fetched to the client and
+compared with the tracker run serially in this process (plain VTK, same reader class): the same
+number of points, none stopped that the serial run moves, every point within 1e-9 of its serial
+position (matched by initial position) and every point array equal. At the middle time, then the
+last (continuing from the cache), then the middle again (going back restarts).
+
+Usage: mpirun -np N pvbatch TestParallelTracking.py SCENE [SCENE ...]   (parallel_utils.SCENES)
+Environment: SURFACETRACKING_PLUGIN (the plugin .so), PYTHONPATH with the surfacetracking package
+and this folder, SURFACETRACKING_TEST_OUTPUT (where the series are written)."""
+import os
+import sys
+import tempfile
+
+from paraview.simple import Delete, LoadPlugin, PVDReader, servermanager
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+
+import parallel_utils as pu
+
+LoadPlugin(os.environ['SURFACETRACKING_PLUGIN'], remote=False, ns=globals())
+controller = vtkMultiProcessController.GetGlobalController()
+ranks = controller.GetNumberOfProcesses() if controller else 1
+base = os.environ.get('SURFACETRACKING_TEST_OUTPUT', tempfile.gettempdir())
+failures = []
+
+for name in sys.argv[1:]:
+    folder = tempfile.mkdtemp(prefix='parallel-%s-np%d-' % (name, ranks), dir=base)
+    pvd, times = pu.write_series(name, folder)
+    mid, end = times[len(times) // 2], times[-1]
+    reader = PVDReader(FileName=pvd)
+    reader.UpdatePipeline()  # as the GUI's Apply: the tracker's array list then knows the arrays
+    tracker = SurfaceTracker(Input=reader)  # noqa: F821 (from the plugin)
+    references = {t: pu.serial_reference(pvd, t) for t in (mid, end)}
+    for label, t in (('middle', mid), ('end', end), ('middle again', mid)):
+        tracker.UpdatePipeline(t)
+        result = servermanager.Fetch(tracker)
+        problems = pu.compare(result, references[t])
+        print('%s, %d ranks, %s (t = %.4g): %d points (%s): %s'
+              % (name, ranks, label, t, len(pu.owned_points(result)), pu.status_summary(result),
+                 'FAILED: ' + '; '.join(problems) if problems else 'equal to serial'))
+        failures += ['%s %s: %s' % (name, label, p) for p in problems]
+    Delete(tracker)
+    Delete(reader)
+
+sys.stdout.flush()
+if failures:
+    # An uncaught exception makes pvbatch exit non-zero; sys.exit() would skip MPI_Finalize.
+    raise SystemExit('FAILED:\n  ' + '\n  '.join(failures))
+print('passed')  # and pvbatch ends normally, finalizing MPI on every rank
