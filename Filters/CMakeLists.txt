@@ -6,8 +6,10 @@ add_library(SurfaceTrackingCore OBJECT
   Core/GridField.cxx
   Core/MeshTracker.cxx
   Core/MeshQuality.cxx
+  Core/Projection.cxx
   Core/Remesh.cxx
   Core/RigidCompletion.cxx
+  Core/SurfaceRecovery.cxx
   Core/Velocity.cxx)
 set_target_properties(SurfaceTrackingCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(SurfaceTrackingCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")

@@ -47,10 +47,16 @@
  * Reference: "Surface velocity by curvature invariance for mesh-based surface tracking" (2013),
  * extending J. Stam and R. Schmidt, "On the velocity of an implicit surface", ACM TOG 30(3), 2011.
  *
- * @warning Vertices whose derivative stencil leaves the grid stop where they are (Status
+ * Surfaces that meet the grid's boundary (a fluid against its container, a cropped volume) are
+ * tracked there: no vertex leaves the grid, and a vertex on a face of the grid (the mesh's
+ * boundary, where the surface meets the face) moves within that face. Where the field is flat
+ * (beyond a metaball's support there is no gradient), a vertex's surface is searched for along
+ * its mesh normal, then from its neighbours.
+ *
+ * @warning Vertices of the input mesh outside the grid stay where they are (Status
  * OUTSIDE_GRID); vertices with a zero, round-off or non-finite gradient, a step that leaves the
  * grid and is longer than 4 grid cells (a wild velocity rather than the surface leaving the grid),
- * or no surface within reach of their projection stop for the step (DEGENERATE). The
+ * or no surface found stop for the step (DEGENERATE). The
  * tangential motion of a sphere turning about its centre, or of a plane sliding in itself, is
  * invisible in f: there only fairing moves the vertices (Determinacy shows where). Topology
  * changes are not handled. Oriented images (non-identity direction matrix) are rejected.
@@ -92,9 +98,9 @@ public:
   enum VertexStatus
   {
     TRACKED = 0,      ///< moved with a fully determined velocity
-    OUTSIDE_GRID = 1, ///< left the grid: stopped for good
+    OUTSIDE_GRID = 1, ///< outside the grid from the start: stopped for good
     DEGENERATE = 2,   ///< zero/non-finite gradient or value, a step out of the grid over 4
-                      ///< cells, no surface within reach: stopped for the step
+                      ///< cells, no surface found: stopped for the step
     UNDETERMINED = 3  ///< moved, but part of the tangential velocity was not determined
   };
 

@@ -1,5 +1,7 @@
 #include "Fairing.h"
 
+#include "Projection.h"
+
 #include <algorithm>
 #include <utility>
 
@@ -89,7 +91,8 @@ void FairMesh(const GridField& field, double iso, const MeshRings& rings,
         {
           continue;
         }
-        Vec3 z = x + strength[i] * (y / count - x);
+        // A vertex on a face of the grid's box (the mesh's boundary on a wall) moves within it.
+        Vec3 z = MoveInBox(field, x, strength[i] * (y / count - x));
         const ProjectionResult pr = ProjectOntoLevelSet(
           field, iso, z, projection.iterations, projection.tolerance, projection.maxStep);
         if ((pr == ProjectionResult::Converged || pr == ProjectionResult::NotConverged) &&

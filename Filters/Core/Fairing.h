@@ -12,7 +12,7 @@
 #ifndef SurfaceTracking_Fairing_h
 #define SurfaceTracking_Fairing_h
 
-#include "GridField.h"
+#include "Projection.h"
 #include "Parallel.h"
 
 #include <array>

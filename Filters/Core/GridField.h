@@ -79,28 +79,6 @@ private:
   Vec3 Spc = Vec3::Ones();
   std::vector<double> Data;
 };
-
-/// Outcome of moving a point onto a level set.
-enum class ProjectionResult
-{
-  Converged = 0,    ///< |f - iso| / |g| below the tolerance
-  NotConverged = 1, ///< iterations exhausted (the point moved, but is not yet on the surface)
-  OutsideGrid = 2,  ///< the point is, or would go, outside the grid (x is left where it was)
-  Degenerate = 3    ///< zero or non-finite gradient or value (x is left where it was)
-};
-
-/// Newton projection onto f = iso (paper Eq. 12): x <- x - (f - iso) g / |g|^2, each step
-/// shortened to at most maxStep, until the step is below tolerance (both in length units).
-ProjectionResult ProjectOntoLevelSet(
-  const GridField& field, double iso, Vec3& x, int maxIterations, double tolerance, double maxStep);
-
-/// The arguments of ProjectOntoLevelSet that a caller works out once for many projections.
-struct ProjectionLimits
-{
-  int iterations;   ///< maxIterations
-  double tolerance; ///< length units
-  double maxStep;   ///< length units
-};
 }
 
 #endif

@@ -1,5 +1,8 @@
 #include "MeshTracker.h"
 
+#include "Projection.h"
+#include "SurfaceRecovery.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,22 +17,40 @@ double MaxProjectionStep(const GridField& f)
   return 4.0 * f.MeanSpacing();
 }
 
-// True when a projection put x on the surface: converged, or out of iterations within a tenth of
-// a cell (first-order distance |f - iso| / |grad f|). Otherwise there is no surface within reach,
-// as when the iso value is outside the field's range and Newton climbs to an extremum.
-bool Reached(ProjectionResult r, const GridField& field, double iso, const Vec3& x)
+// How far a vertex that finds no surface by Newton searches for it along a line: twice the
+// longest Newton step.
+double SearchDistance(const GridField& f)
 {
-  if (r == ProjectionResult::Converged)
+  return 2.0 * MaxProjectionStep(f);
+}
+
+// The limits of the searches for the surface on field f (SurfaceRecovery.h), ending with the
+// Newton projection within `limits`.
+SearchLimits Searching(const GridField& f, const ProjectionLimits& limits)
+{
+  return { SearchDistance(f), limits.iterations, limits.tolerance, limits.maxStep };
+}
+
+// Newton onto f = iso from x (with `iterations`); where it finds no surface (a flat region of the
+// field: beyond a metaball's support there is no gradient), the search along the vertex's mesh
+// normal. x is moved only on success.
+bool OntoSurface(const GridField& f, double iso, Vec3& x, int iterations, const Vec3& normal,
+  const SearchLimits& limits)
+{
+  Vec3 y = x;
+  const ProjectionResult pr =
+    ProjectOntoLevelSet(f, iso, y, iterations, limits.tolerance, limits.maxStep);
+  if (!ReachedSurface(pr, f, iso, y))
   {
-    return true;
+    y = x;
+    if (!FindSurfaceAlong(
+          f, iso, y, normal, limits.distance, limits.iterations, limits.tolerance, limits.maxStep))
+    {
+      return false;
+    }
   }
-  Jet jet;
-  if (r != ProjectionResult::NotConverged || !field.Evaluate(x, 1, jet))
-  {
-    return false;
-  }
-  const double g = jet.g.norm();
-  return g > 0.0 && std::isfinite(g) && std::abs(jet.f - iso) < 0.1 * field.MeanSpacing() * g;
+  x = y;
+  return true;
 }
 
 // The limits of the step's projections: steps of at most MaxProjectionStep, converged below the
@@ -146,30 +167,45 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
   // A mesh far off the surface needs many capped steps: allow enough to cross the grid.
   const auto& d = field.Dimensions();
   const int iterations = std::max(d[0], std::max(d[1], d[2])) + options.projection.iterations;
-  parallelFor(this->X.size(), [&](std::size_t begin, std::size_t end) {
+  // Where Newton finds no surface, the searches of SurfaceRecovery.h: along the vertex's mesh
+  // normal, then from its neighbours on the surface (lost: 0 on the surface, 1 to be found,
+  // 2 stays as given).
+  const std::vector<Vec3> normals = MeshNormals(this->X, this->Tris);
+  const SearchLimits searching = Searching(field, { options.projection.iterations, tol, maxStep });
+  std::vector<char> lost(n, 0);
+  parallelFor(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      Vec3 x = this->X[i];
-      const ProjectionResult r = ProjectOntoLevelSet(field, iso, x, iterations, tol, maxStep);
-      if (!x.allFinite())
+      if (!this->X[i].allFinite())
       {
         this->Stat[i] = VertexStatus::Degenerate; // a non-finite input point stays as given
+        lost[i] = 2;
       }
-      else if (r == ProjectionResult::OutsideGrid && !field.Contains(this->X[i]))
+      else if (!field.Contains(this->X[i]))
       {
         this->Stat[i] = VertexStatus::OutsideGrid;
+        lost[i] = 2;
       }
-      else if (!Reached(r, field, iso, x))
+      else if (OntoSurface(field, iso, this->X[i], iterations, normals[i], searching))
       {
-        this->Stat[i] = VertexStatus::Degenerate;
+        this->Stat[i] = VertexStatus::Tracked;
       }
       else
       {
-        this->X[i] = x;
-        this->Stat[i] = VertexStatus::Tracked;
+        this->Stat[i] = VertexStatus::Degenerate;
+        lost[i] = 1;
       }
     }
   });
+  RecoverFromNeighbours(
+    field, iso, BuildRings(this->X, this->Tris), this->Tris, searching, this->X, lost, parallelFor);
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (lost[i] == 0)
+    {
+      this->Stat[i] = VertexStatus::Tracked;
+    }
+  }
   this->Length = MedianCurvatureRadius(field, options.velocity.formula, this->X, this->Stat);
   this->DeriveConnectivity();
 }
@@ -279,18 +315,22 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   std::fill(this->FairDisp.begin(), this->FairDisp.end(), 0.0);
 
   // Explicit midpoint rule: v0 at the start, vh at the half step from xh = x0 + dt/2 v0.
-  // A vertex inside the grid whose step (to xh or x1) leaves it is OUTSIDE_GRID only when the
-  // step is short (at most the projection's cap, 4 cells): the surface is leaving the grid. A
-  // longer step out of the grid is a wild velocity (a gradient that is tiny but not round-off,
-  // at the edge of a metaball's support, or undamped noise directions of the rows): the vertex
-  // stays put for the step, DEGENERATE. Inside the grid, the projection judges the step.
+  // Every move stays in the grid's box (MoveInBox: within the faces a vertex is on, stopped where
+  // it would leave). A step longer than the projection's cap (4 cells) that would leave the grid
+  // is a wild velocity (a gradient that is tiny but not round-off, at the edge of a metaball's
+  // support, or undamped noise directions of the rows): the vertex stays put for the step,
+  // DEGENERATE. Inside the grid, the projection judges the step.
   const auto wild = [&](const Vec3& x, const Vec3& step) {
     return !f1.Contains(x + step) && !(step.norm() <= maxStep);
   };
+  // Where Newton finds no surface, the searches of SurfaceRecovery.h.
+  const std::vector<Vec3> normals = MeshNormals(this->X, this->Tris);
+  const auto onto = [&](const GridField& f, Vec3& x, const Vec3& normal) {
+    return OntoSurface(f, iso, x, limits.iterations, normal, Searching(f, limits));
+  };
   // A vertex stopped earlier (DEGENERATE) may lie off the current surface: it is projected onto
-  // f0 first. One with no surface within reach (the walk fails or leaves the grid from inside)
-  // has no surface velocity: it stays as given for this step, rather than jump onto the surface
-  // somewhere else.
+  // f0 first. One with no surface within reach has no surface velocity: it stays as given for
+  // this step, rather than jump onto the surface somewhere else.
   std::vector<char> offSurface(n, 0);
   parallelFor(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
@@ -299,17 +339,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
       {
         continue;
       }
-      Vec3 x = this->X[i];
-      const ProjectionResult pr =
-        ProjectOntoLevelSet(f0, iso, x, limits.iterations, limits.tolerance, limits.maxStep);
-      if (Reached(pr, f0, iso, x))
-      {
-        this->X[i] = x;
-      }
-      else
-      {
-        offSurface[i] = 1;
-      }
+      offSurface[i] = onto(f0, this->X[i], normals[i]) ? 0 : 1;
     }
   });
   clock.Lap(&StepTimings::projection);
@@ -330,7 +360,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
     }
     if (r0[i].valid)
     {
-      xh[i] += 0.5 * dt * r0[i].v;
+      xh[i] = MoveInBox(f1, this->X[i], 0.5 * dt * r0[i].v);
     }
     else if (this->Stat[i] != VertexStatus::OutsideGrid)
     {
@@ -343,11 +373,18 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   this->Velocities(xh, samples, sampled, parallelFor, rh);
   clock.Lap(&StepTimings::solve);
 
+  // The step, then the projection onto f1; a vertex that finds no surface is searched for from
+  // its neighbours that did (lost: 0 on the surface, 1 to be found, 2 outside the grid or
+  // non-finite: stays as given).
+  const std::vector<Vec3> x0 = this->X;
+  std::vector<char> lost(n, 0);
   parallelFor(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      if (this->Stat[i] == VertexStatus::OutsideGrid)
+      lost[i] = 1;
+      if (this->Stat[i] == VertexStatus::OutsideGrid || !this->X[i].allFinite())
       {
+        lost[i] = 2;
         continue;
       }
       if (!r0[i].valid || !rh[i].valid || wild(this->X[i], dt * rh[i].v))
@@ -355,19 +392,13 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
         this->Stat[i] = VertexStatus::Degenerate;
         continue;
       }
-      Vec3 x1 = this->X[i] + dt * rh[i].v;
-      const ProjectionResult pr =
-        ProjectOntoLevelSet(f1, iso, x1, limits.iterations, limits.tolerance, limits.maxStep);
-      if (pr == ProjectionResult::OutsideGrid)
-      {
-        this->Stat[i] = VertexStatus::OutsideGrid;
-        continue;
-      }
-      if (!Reached(pr, f1, iso, x1))
+      Vec3 x1 = MoveInBox(f1, this->X[i], dt * rh[i].v);
+      if (!onto(f1, x1, normals[i]))
       {
         this->Stat[i] = VertexStatus::Degenerate;
         continue;
       }
+      lost[i] = 0;
       this->X[i] = x1;
       this->V[i] = rh[i].v;
       this->Res[i] = rh[i].residual;
@@ -375,6 +406,18 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
       this->Stat[i] = (rh[i].rank == 3) ? VertexStatus::Tracked : VertexStatus::Undetermined;
     }
   });
+  const std::vector<char> before = lost;
+  RecoverFromNeighbours(
+    f1, iso, this->Ring, this->Tris, Searching(f1, limits), this->X, lost, parallelFor);
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (before[i] == 1 && lost[i] == 0)
+    {
+      // Found from its neighbours: it moved, with no velocity of its own.
+      this->V[i] = (this->X[i] - x0[i]) / dt;
+      this->Stat[i] = VertexStatus::Undetermined;
+    }
+  }
   clock.Lap(&StepTimings::projection);
 
   const FairingOptions& fairing = options.fairing;
@@ -392,12 +435,12 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
       : fairing.stiffness;
     strength[i] = moving ? s : 0.0;
   }
-  const std::vector<Vec3> before = this->X;
+  const std::vector<Vec3> unfaired = this->X;
   const ProjectionLimits fairingLimits = StepLimits(f1, fairing.projectionIterations);
   FairMesh(f1, iso, this->Ring, strength, fairing.iterations, fairingLimits, this->X, parallelFor);
   for (size_t i = 0; i < this->X.size(); ++i)
   {
-    this->FairDisp[i] = this->X[i].allFinite() ? (this->X[i] - before[i]).norm() : 0.0;
+    this->FairDisp[i] = this->X[i].allFinite() ? (this->X[i] - unfaired[i]).norm() : 0.0;
   }
   clock.Lap(&StepTimings::fairing);
 }

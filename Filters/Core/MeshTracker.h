@@ -8,10 +8,12 @@
 //    x1 = x0 + dt vh;
 //  - Newton projection of x1 onto f1 = iso (paper Eq. 12);
 // then fairing of the whole mesh on f1 (paper Sec. 3.4, Fairing.h).
-// A vertex whose stencil leaves the grid stops where it was (status OutsideGrid, for good); one
-// with a zero or non-finite gradient, a step that leaves the grid and is longer than 4 grid cells
-// (a wild velocity, not the surface leaving the grid), or no surface within reach of its
-// projection stops for the step (status Degenerate).
+// Every move stays in the grid's box, and a vertex on a face of it (the mesh's boundary where
+// the surface meets the grid's boundary) moves within the face (Projection.h). Where Newton finds
+// no surface (a flat region of the field), it is searched for along the vertex's mesh normal,
+// then from its neighbours (SurfaceRecovery.h). A vertex of the input mesh outside the grid stays
+// there (status OutsideGrid, for good); one with a zero or non-finite gradient, a step longer
+// than 4 grid cells out of the grid, or no surface found stops for the step (status Degenerate).
 #ifndef SurfaceTracking_MeshTracker_h
 #define SurfaceTracking_MeshTracker_h
 
@@ -29,9 +31,9 @@ namespace surftrack
 enum class VertexStatus : std::uint8_t
 {
   Tracked = 0,     ///< moved with a velocity of full rank
-  OutsideGrid = 1, ///< left the grid (stopped for good)
-  Degenerate = 2,  ///< zero, round-off or non-finite gradient or value, a step out of the grid
-                   ///< over 4 cells, or no surface within reach (stopped for this step)
+  OutsideGrid = 1, ///< outside the grid from the start (stopped for good)
+  Degenerate = 2,  ///< zero, round-off or non-finite gradient or value, a step over 4 cells out
+                   ///< of the grid, or no surface found (stopped for this step)
   Undetermined = 3 ///< moved, but part of the tangential velocity was not determined
 };
 

@@ -10,6 +10,7 @@
 //    of the curved surface.
 #include "CoreTestUtilities.h"
 #include "MeshQuality.h"
+#include "Projection.h"
 #include "Remesh.h"
 
 #include "vtkCellArray.h"

@@ -5,6 +5,7 @@ set(surfacetracking_python_tests
   TestMetaballField
   TestPaperSceneSource
   TestSurfaceTracker
+  TestSurfaceTrackerNoVertexLost
   TestSurftrackCLI)
 foreach (name IN LISTS surfacetracking_python_tests)
   if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${name}.py")

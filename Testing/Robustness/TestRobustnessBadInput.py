@@ -663,7 +663,12 @@ class MeshTest(Case):
                 out = run(tracker, times[-1])
                 s = summary(out, msg, mesh)
                 results[method] = s['status']
-                assert s['status'].get(1, 0) > 0, (method, s['status'])
+                # The vertices stay in the grid's box (their moves stop on its faces); once the
+                # ball has left, there is no surface: they stop (Status 2), none OUTSIDE_GRID.
+                assert s['status'].get(1, 0) == 0 and s['status'].get(2, 0) > 0, \
+                    (method, s['status'])
+                x = points_of(out)
+                assert (x >= -1.0 - 1e-9).all() and (x <= 1.0 + 1e-9).all(), method
             return dict(s, by_method=results)
         self.run_case(case)
 

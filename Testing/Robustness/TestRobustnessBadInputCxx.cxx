@@ -193,9 +193,11 @@ void OffGridMeshes()
       r.source->Function = Ball([](double t) { return -0.2 + 1.5 * t; });
       r.tracker->SetVelocityMethod(method);
       r.SetMesh(DefaultSphere());
-      const std::string name = Method("vertices leave the grid", method);
+      // The surface leaves the grid: the vertices stay in its box (their moves stop on its
+      // faces); once the ball has left there is no surface, and they stop (Status 2).
+      const std::string name = Method("the surface leaves the grid", method);
       const auto counts = CheckOutput(name, r.Update(1.2), r.mesh, false);
-      Check(counts[1] > 0, name + ": expected Status 1");
+      Check(counts[1] == 0 && counts[2] > 0, name + ": expected Status 2, none Status 1");
     }
     {
       Run r;
