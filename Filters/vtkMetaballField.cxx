@@ -3,6 +3,7 @@
 #include "vtkArrayDispatch.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -16,6 +17,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 #include <vector>
 
 namespace
@@ -42,22 +45,122 @@ std::vector<double> ToDoubles(vtkDataArray* array)
   return values;
 }
 
-// Origin (the minimum corner) and spacing of the grid spanning `bounds` with `dims` points
-// per axis. False if the bounds are not finite or some min is not below its max.
-bool GridGeometry(const double bounds[6], const int dims[3], double origin[3], double spacing[3])
+// Why a particle is skipped (none: it contributes).
+enum class Fault
 {
+  None,
+  Position,
+  Radius,
+  Weight
+};
+
+Fault Check(const double center[3], double sigma, double weight)
+{
+  if (!std::isfinite(center[0]) || !std::isfinite(center[1]) || !std::isfinite(center[2]))
+  {
+    return Fault::Position;
+  }
+  if (!std::isfinite(sigma) || !(sigma > 0.0))
+  {
+    return Fault::Radius;
+  }
+  return std::isfinite(weight) ? Fault::None : Fault::Weight;
+}
+
+// A one-component numeric array named `name`, or null.
+vtkDataArray* ScalarArray(vtkPointSet* input, const char* name)
+{
+  vtkDataArray* array = input->GetPointData()->GetArray(name);
+  return array && array->GetNumberOfComponents() == 1 ? array : nullptr;
+}
+
+// Grows `support` (xmin, xmax, ...) by the support box (centre +- radius) of every particle of
+// `input` that contributes; true if there is one.
+bool GrowSupport(vtkPointSet* input, double defaultRadius, double support[6])
+{
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return false;
+  }
+  vtkDataArray* radiusArray = ScalarArray(input, "Radius");
+  vtkDataArray* weightArray = ScalarArray(input, "Weight");
+  const std::vector<double> xyz = ToDoubles(input->GetPoints()->GetData());
+  const std::vector<double> radii = radiusArray ? ToDoubles(radiusArray) : std::vector<double>();
+  const std::vector<double> weights = weightArray ? ToDoubles(weightArray) : std::vector<double>();
+  bool any = false;
+  for (vtkIdType id = 0; id < input->GetNumberOfPoints(); ++id)
+  {
+    const double* c = &xyz[3 * id];
+    const double sigma = radiusArray ? radii[id] : defaultRadius;
+    if (Check(c, sigma, weightArray ? weights[id] : 1.0) != Fault::None)
+    {
+      continue;
+    }
+    any = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      support[2 * a] = std::min(support[2 * a], c[a] - sigma);
+      support[2 * a + 1] = std::max(support[2 * a + 1], c[a] + sigma);
+    }
+  }
+  return any;
+}
+
+// The output grid: origin (minimum corner), spacing and points per axis, from the requested
+// bounds (an axis whose min is not below its max is automatic: `support` plus `margin` cells),
+// a uniform `spacing` (> 0) or the `requestedDims`. Empty message on success.
+std::string ResolveGrid(const double requested[6], const double* support, double margin,
+  double spacing, const int requestedDims[3], double origin[3], double step[3], int dims[3])
+{
+  vtkIdType points = 1;
   for (int a = 0; a < 3; ++a)
   {
-    const double lo = bounds[2 * a];
-    const double hi = bounds[2 * a + 1];
-    if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
+    double lo = requested[2 * a];
+    double hi = requested[2 * a + 1];
+    if (!std::isfinite(lo) || !std::isfinite(hi))
     {
-      return false;
+      return "Invalid ModelBounds: each value must be finite.";
     }
-    origin[a] = lo;
-    spacing[a] = (hi - lo) / (dims[a] - 1);
+    double cells = 0.0; // margin cells on each side
+    if (!(lo < hi))
+    {
+      lo = support[2 * a];
+      hi = support[2 * a + 1];
+      cells = margin;
+    }
+    if (spacing > 0.0)
+    {
+      const double n = std::ceil((hi - lo) / spacing + 2.0 * cells - 1e-9) + 1.0;
+      if (!(n <= 100000.0))
+      {
+        return "SampleSpacing gives more than 100000 points along an axis.";
+      }
+      dims[a] = std::max(2, static_cast<int>(n));
+      step[a] = spacing;
+      origin[a] = 0.5 * (lo + hi) - 0.5 * (dims[a] - 1) * spacing;
+    }
+    else
+    {
+      dims[a] = requestedDims[a];
+      const double inner = (dims[a] - 1) - 2.0 * cells;
+      if (cells > 0.0 && inner >= 1.0)
+      {
+        step[a] = (hi - lo) / inner;
+        origin[a] = lo - cells * step[a];
+      }
+      else // explicit bounds (bitwise the box given), or too few points for the margin
+      {
+        step[a] = (hi - lo) / (dims[a] - 1);
+        origin[a] = lo;
+      }
+    }
+    points *= dims[a];
   }
-  return true;
+  if (points > (vtkIdType(1) << 31))
+  {
+    return "The grid would have more than 2^31 points.";
+  }
+  return std::string();
 }
 
 // A particle that contributes to the sampled extent: its centre, 1/sigma^2, weight, and the
@@ -112,19 +215,12 @@ std::vector<Particle> GatherParticles(vtkPointSet* input, double defaultRadius,
     std::copy(&xyz[3 * id], &xyz[3 * id] + 3, p.Center);
     const double sigma = radiusArray ? radii[id] : defaultRadius;
     p.Weight = weightArray ? weights[id] : defaultWeight;
-    if (!std::isfinite(p.Center[0]) || !std::isfinite(p.Center[1]) || !std::isfinite(p.Center[2]))
+    const Fault fault = Check(p.Center, sigma, p.Weight);
+    if (fault != Fault::None)
     {
-      ++skipped.BadPosition;
-      continue;
-    }
-    if (!std::isfinite(sigma) || !(sigma > 0.0))
-    {
-      ++skipped.BadRadius;
-      continue;
-    }
-    if (!std::isfinite(p.Weight))
-    {
-      ++skipped.BadWeight;
+      ++(fault == Fault::Position  ? skipped.BadPosition
+          : fault == Fault::Radius ? skipped.BadRadius
+                                   : skipped.BadWeight);
       continue;
     }
     p.InvRadius2 = 1.0 / (sigma * sigma);
@@ -202,19 +298,42 @@ struct SampleSlices
 };
 } // anonymous namespace
 
+// The grid chosen in RequestInformation, and the automatic bounds' cache: the support box over
+// all time steps of one upstream state (producer, port, pipeline MTime, time steps, radius).
+struct vtkMetaballField::Internals
+{
+  double Origin[3] = { 0.0, 0.0, 0.0 };
+  double Spacing[3] = { 1.0, 1.0, 1.0 };
+
+  bool CacheValid = false;
+  vtkAlgorithm* Producer = nullptr;
+  int Port = -1;
+  vtkMTimeType PipelineMTime = 0;
+  std::vector<double> Times;
+  double DefaultRadius = 0.0;
+  bool Any = false;
+  double Support[6];
+};
+
 vtkStandardNewMacro(vtkMetaballField);
 
 //------------------------------------------------------------------------------
 vtkMetaballField::vtkMetaballField()
-  : ModelBounds{ -1.0, 1.0, -1.0, 1.0, -1.0, 1.0 }
+  : ModelBounds{ 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 }
+  , BoundsMargin(4.0)
+  , SampleSpacing(0.0)
   , SampleDimensions{ 64, 64, 64 }
   , Threshold(0.3)
   , DefaultRadius(1.0)
   , DefaultWeight(1.0)
+  , Internal(new Internals)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
 }
+
+//------------------------------------------------------------------------------
+vtkMetaballField::~vtkMetaballField() = default;
 
 //------------------------------------------------------------------------------
 void vtkMetaballField::SetSampleDimensions(int i, int j, int k)
@@ -257,23 +376,114 @@ int vtkMetaballField::FillInputPortInformation(int port, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-int vtkMetaballField::RequestInformation(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+bool vtkMetaballField::SupportBounds(vtkInformation* inInfo, double support[6])
 {
-  double origin[3];
-  double spacing[3];
-  if (!GridGeometry(this->ModelBounds, this->SampleDimensions, origin, spacing))
+  Internals& cache = *this->Internal;
+  int port = 0;
+  vtkAlgorithm* producer =
+    this->GetNumberOfInputConnections(0) > 0 ? this->GetInputAlgorithm(0, 0, port) : nullptr;
+  if (!producer || !inInfo)
   {
-    vtkErrorMacro("Invalid ModelBounds: each min must be finite and less than its max.");
+    return false;
+  }
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  auto* executive = vtkDemandDrivenPipeline::SafeDownCast(producer->GetExecutive());
+  std::vector<double> times;
+  if (inInfo->Has(SDDP::TIME_STEPS()))
+  {
+    const double* t = inInfo->Get(SDDP::TIME_STEPS());
+    times.assign(t, t + inInfo->Length(SDDP::TIME_STEPS()));
+  }
+  const vtkMTimeType mtime = executive ? executive->GetPipelineMTime() : producer->GetMTime();
+  if (cache.CacheValid && cache.Producer == producer && cache.Port == port &&
+    cache.PipelineMTime == mtime && cache.Times == times &&
+    cache.DefaultRadius == this->DefaultRadius)
+  {
+    std::copy(cache.Support, cache.Support + 6, support);
+    return cache.Any;
+  }
+
+  // Walk the input through its time steps, last to first (the upstream ends at the first time
+  // step), then restore the request this filter's input had.
+  const bool hadRequest = inInfo->Has(SDDP::UPDATE_TIME_STEP()) != 0;
+  const double previous = hadRequest ? inInfo->Get(SDDP::UPDATE_TIME_STEP()) : 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    support[2 * a] = std::numeric_limits<double>::infinity();
+    support[2 * a + 1] = -std::numeric_limits<double>::infinity();
+  }
+  bool any = false;
+  const size_t steps = std::max<size_t>(times.size(), 1);
+  for (size_t k = steps; k-- > 0;)
+  {
+    if (times.empty())
+    {
+      producer->Update(port);
+    }
+    else
+    {
+      vtkNew<vtkInformationVector> requests;
+      requests->SetNumberOfInformationObjects(producer->GetNumberOfOutputPorts());
+      requests->GetInformationObject(port)->Set(SDDP::UPDATE_TIME_STEP(), times[k]);
+      producer->Update(port, requests);
+    }
+    any = GrowSupport(vtkPointSet::SafeDownCast(producer->GetOutputDataObject(port)),
+            this->DefaultRadius, support) ||
+      any;
+    this->UpdateProgress(0.5 * (steps - k) / steps);
+  }
+  if (hadRequest)
+  {
+    inInfo->Set(SDDP::UPDATE_TIME_STEP(), previous);
+  }
+  else
+  {
+    inInfo->Remove(SDDP::UPDATE_TIME_STEP());
+  }
+
+  cache.CacheValid = true;
+  cache.Producer = producer;
+  cache.Port = port;
+  // after the walk: a reader that marks itself modified when its time step changes counts too
+  cache.PipelineMTime = executive ? executive->GetPipelineMTime() : producer->GetMTime();
+  cache.Times = times;
+  cache.DefaultRadius = this->DefaultRadius;
+  cache.Any = any;
+  std::copy(support, support + 6, cache.Support);
+  return any;
+}
+
+//------------------------------------------------------------------------------
+int vtkMetaballField::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  double support[6] = { -1.0, 1.0, -1.0, 1.0, -1.0, 1.0 };
+  const double* b = this->ModelBounds;
+  if (!(b[0] < b[1] && b[2] < b[3] && b[4] < b[5]) &&
+    !this->SupportBounds(inputVector[0]->GetInformationObject(0), support))
+  {
+    if (this->GetNumberOfInputConnections(0) > 0) // (no input at all is reported once, below)
+    {
+      vtkWarningMacro("Automatic bounds without particles: (-1, 1) on the automatic axes.");
+    }
+    const double unit[6] = { -1.0, 1.0, -1.0, 1.0, -1.0, 1.0 };
+    std::copy(unit, unit + 6, support);
+  }
+  int dims[3];
+  const std::string error =
+    ResolveGrid(this->ModelBounds, support, this->BoundsMargin, this->SampleSpacing,
+      this->SampleDimensions, this->Internal->Origin, this->Internal->Spacing, dims);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< error);
     return 0;
   }
-  const int wholeExtent[6] = { 0, this->SampleDimensions[0] - 1, 0, this->SampleDimensions[1] - 1,
-    0, this->SampleDimensions[2] - 1 };
+  const int wholeExtent[6] = { 0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1 };
   // TIME_STEPS and TIME_RANGE were already copied from the input by the executive.
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent, 6);
-  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
-  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), this->Internal->Origin, 3);
+  outInfo->Set(vtkDataObject::SPACING(), this->Internal->Spacing, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_DOUBLE, 1);
   return 1;
 }
@@ -286,14 +496,13 @@ int vtkMetaballField::RequestData(
   vtkImageData* output = vtkImageData::GetData(outInfo);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkPointSet* input = inInfo ? vtkPointSet::GetData(inInfo) : nullptr;
-
-  double origin[3];
-  double spacing[3];
-  if (!output || !GridGeometry(this->ModelBounds, this->SampleDimensions, origin, spacing))
+  if (!output)
   {
-    vtkErrorMacro("Invalid ModelBounds: each min must be finite and less than its max.");
+    vtkErrorMacro("No image output.");
     return 0;
   }
+  const double* origin = this->Internal->Origin;
+  const double* spacing = this->Internal->Spacing;
   int extent[6];
   outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
   output->SetExtent(extent);
@@ -388,6 +597,8 @@ void vtkMetaballField::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ModelBounds: (" << this->ModelBounds[0] << ", " << this->ModelBounds[1] << ", "
      << this->ModelBounds[2] << ", " << this->ModelBounds[3] << ", " << this->ModelBounds[4] << ", "
      << this->ModelBounds[5] << ")\n";
+  os << indent << "BoundsMargin: " << this->BoundsMargin << "\n";
+  os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
   os << indent << "SampleDimensions: (" << this->SampleDimensions[0] << ", "
      << this->SampleDimensions[1] << ", " << this->SampleDimensions[2] << ")\n";
   os << indent << "Threshold: " << this->Threshold << "\n";

@@ -26,6 +26,15 @@
  * of the input pass through to the output, and a requested UPDATE_TIME_STEP passes upstream,
  * so `UpdateTimeStep(t)` samples the particles of time t (see vtkPaperSceneSource).
  *
+ * The grid is the same at every time step, as a tracker needs. By default its box is
+ * automatic: the bounds of every particle's support (centre +- radius) over all the input's
+ * time steps, plus BoundsMargin grid cells on each side (room for a derivative stencil at the
+ * surface). To find it, RequestInformation walks the input through its TIME_STEPS once (one
+ * update of the upstream pipeline per time step; an input without TIME_STEPS is updated once)
+ * and keeps the result until the upstream pipeline, its time steps or DefaultRadius change.
+ * Set ModelBounds to choose the box instead. SampleSpacing > 0 gives the same spacing on all
+ * axes, with as many points as the box needs; otherwise SampleDimensions fixes the points.
+ *
  * This is the field of Eq. (13) of the 2013 paper on surface velocity by curvature
  * invariance for mesh-based surface tracking (Information Processing Society of Japan),
  * which takes it from J. Stam and R. Schmidt, "On the velocity of an implicit surface",
@@ -41,6 +50,10 @@
  * The result is bitwise identical for any vtkSMPTools backend and thread count: each
  * grid point is written by exactly one thread, which adds its terms in particle order.
  *
+ * @warning
+ * Automatic bounds are those of the particles this process sees: in a distributed pipeline each
+ * rank gets its own box. Set ModelBounds there.
+ *
  * @sa
  * vtkPaperSceneSource vtkSampleFunction vtkGaussianSplatter vtkSurfaceTracker
  */
@@ -51,12 +64,14 @@
 #include "SurfaceTrackingFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
+#include <memory> // For std::unique_ptr
+
 class SURFACETRACKINGFILTERS_EXPORT vtkMetaballField : public vtkImageAlgorithm
 {
 public:
   /**
-   * Construct with ModelBounds = (-1,1,-1,1,-1,1), SampleDimensions = (64,64,64),
-   * Threshold = 0.3, DefaultRadius = 1 and DefaultWeight = 1.
+   * Construct with automatic bounds (ModelBounds = 0), BoundsMargin = 4, SampleSpacing = 0,
+   * SampleDimensions = (64,64,64), Threshold = 0.3, DefaultRadius = 1 and DefaultWeight = 1.
    */
   static vtkMetaballField* New();
   vtkTypeMacro(vtkMetaballField, vtkImageAlgorithm);
@@ -65,7 +80,10 @@ public:
   ///@{
   /**
    * The box (xmin, xmax, ymin, ymax, zmin, zmax) sampled by the output grid; its corners are
-   * grid points. Each min must be less than its max. Default (-1, 1, -1, 1, -1, 1).
+   * grid points (with SampleSpacing, the grid is centred on it and may reach past it by less
+   * than a cell). An axis whose min is not below its max gets automatic bounds (as in
+   * vtkGaussianSplatter): the particles' support over all time steps plus BoundsMargin cells.
+   * Non-finite values are an error. Default (0, 0, 0, 0, 0, 0): automatic on every axis.
    * vtkPaperSceneSource::GetSuggestedBounds() gives a box that holds a scene's support.
    */
   vtkSetVector6Macro(ModelBounds, double);
@@ -74,8 +92,28 @@ public:
 
   ///@{
   /**
-   * The number of grid points along x, y and z. Each is at least 2; a smaller value is
-   * reported as an error and clamped to 2. Default (64, 64, 64).
+   * Automatic bounds: grid cells added on each side of the particles' support. The surface
+   * lies inside the support, and vtkSurfaceTracker's derivative stencil is 6 points wide (3
+   * cells each side), so 4 keeps it on the grid. Default 4.
+   */
+  vtkSetClampMacro(BoundsMargin, double, 0.0, 1000.0);
+  vtkGetMacro(BoundsMargin, double);
+  ///@}
+
+  ///@{
+  /**
+   * Grid spacing, the same on all three axes. When positive, the number of points per axis is
+   * the fewest whose grid covers the box, and SampleDimensions is ignored. Default 0: the grid
+   * has SampleDimensions points, spaced (max - min) / (dimension - 1) per axis.
+   */
+  vtkSetClampMacro(SampleSpacing, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SampleSpacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * The number of grid points along x, y and z when SampleSpacing is 0. Each is at least 2; a
+   * smaller value is reported as an error and clamped to 2. Default (64, 64, 64).
    */
   void SetSampleDimensions(int i, int j, int k);
   void SetSampleDimensions(const int dims[3]);
@@ -110,7 +148,7 @@ public:
 
 protected:
   vtkMetaballField();
-  ~vtkMetaballField() override = default;
+  ~vtkMetaballField() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
@@ -119,6 +157,8 @@ protected:
     vtkInformationVector* outputVector) override;
 
   double ModelBounds[6];
+  double BoundsMargin;
+  double SampleSpacing;
   int SampleDimensions[3];
   double Threshold;
   double DefaultRadius;
@@ -127,6 +167,12 @@ protected:
 private:
   vtkMetaballField(const vtkMetaballField&) = delete;
   void operator=(const vtkMetaballField&) = delete;
+
+  // The particles' support box over all time steps (automatic bounds); false without particles.
+  bool SupportBounds(vtkInformation* inInfo, double support[6]);
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
 };
 
 #endif

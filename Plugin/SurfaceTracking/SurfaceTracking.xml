@@ -149,14 +149,37 @@
         </Documentation>
       </InputProperty>
       <DoubleVectorProperty command="SetModelBounds"
-                            default_values="-1 1 -1 1 -1 1"
+                            default_values="0 0 0 0 0 0"
                             name="ModelBounds"
                             number_of_elements="6">
         <Documentation>
           The box (xmin, xmax, ymin, ymax, zmin, zmax) sampled by the output grid; its corners
-          are grid points. Each min must be less than its max. Default (-1, 1, -1, 1, -1, 1):
-          set it to a box that holds the particles' support at every time (centre +- radius,
-          padded), or the surface leaves the grid.
+          are grid points. An axis whose min is not below its max is automatic: the bounds of
+          the particles' support (centre +- radius) over all time steps, plus Bounds Margin
+          cells. Default (0, 0, 0, 0, 0, 0): automatic on every axis (the filter reads every
+          time step of its input once to find them).
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetBoundsMargin"
+                            default_values="4"
+                            name="BoundsMargin"
+                            number_of_elements="1">
+        <DoubleRangeDomain min="0" name="range" />
+        <Documentation>
+          Automatic bounds: grid cells added on each side of the particles' support (the
+          tracker's derivative stencil reaches 3 cells). Default 4.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty command="SetSampleSpacing"
+                            default_values="0"
+                            name="SampleSpacing"
+                            number_of_elements="1">
+        <DoubleRangeDomain min="0" name="range" />
+        <Documentation>
+          Grid spacing, the same on every axis; the number of points follows from the box and
+          Sample Dimensions is ignored. Default 0: Sample Dimensions points per axis. For
+          particles of radius r, a spacing of about r and a Default Radius of about 3r give one
+          connected surface (Threshold about 0.4).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty command="SetSampleDimensions"
@@ -165,7 +188,8 @@
                          number_of_elements="3">
         <IntRangeDomain min="2 2 2" name="range" />
         <Documentation>
-          The number of grid points along x, y and z, each at least 2. Default (64, 64, 64).
+          The number of grid points along x, y and z when Sample Spacing is 0, each at least 2.
+          Default (64, 64, 64).
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty command="SetThreshold"

@@ -118,7 +118,9 @@ class TestMetaballField(unittest.TestCase):
 
     def test_defaults(self):
         field = vtkMetaballField()
-        self.assertEqual(field.GetModelBounds(), (-1.0, 1.0, -1.0, 1.0, -1.0, 1.0))
+        self.assertEqual(field.GetModelBounds(), (0.0,) * 6)  # automatic
+        self.assertEqual(field.GetBoundsMargin(), 4.0)
+        self.assertEqual(field.GetSampleSpacing(), 0.0)
         self.assertEqual(field.GetSampleDimensions(), (64, 64, 64))
         self.assertEqual(field.GetThreshold(), 0.3)
         self.assertEqual(field.GetDefaultRadius(), 1.0)
@@ -221,14 +223,32 @@ class TestMetaballField(unittest.TestCase):
         self.assertEqual(field.GetSampleDimensions(), (2, 3, 4))
         self.assertEqual(len(log.errors), 1)
 
-    def test_invalid_model_bounds_is_an_error(self):
+    def test_non_finite_model_bounds_is_an_error(self):
         field = vtkMetaballField()
         log = MessageLog(field)
         field.SetInputData(make_particles([(0.0, 0.0, 0.0)]))
-        field.SetModelBounds(0.0, 1.0, 1.0, 1.0, 0.0, 1.0)
+        field.SetModelBounds(0.0, 1.0, 0.0, math.nan, 0.0, 1.0)
         field.GetExecutive().AddObserver("ErrorEvent", lambda *args: None)
         field.Update()
         self.assertGreaterEqual(len(log.errors), 1)
+        self.assertIn("finite", log.errors[0])
+
+    def test_degenerate_axis_is_automatic(self):
+        # y has min == max: that axis alone gets the particles' support plus the margin.
+        field = vtkMetaballField()
+        field.SetInputData(make_particles([(0.0, 0.2, 0.0), (0.1, 0.5, 0.0)]))
+        field.SetDefaultRadius(0.25)
+        field.SetModelBounds(-1.0, 1.0, 1.0, 1.0, -1.0, 1.0)
+        field.SetSampleDimensions(21, 19, 21)
+        field.Update()
+        image = field.GetOutput()
+        b = image.GetBounds()
+        self.assertEqual((b[0], b[1], b[4], b[5]), (-1.0, 1.0, -1.0, 1.0))
+        h = image.GetSpacing()[1]
+        # support [-0.05, 0.75] in 18 - 2 * 4 = 10 inner cells, 4 margin cells each side
+        self.assertAlmostEqual(h, 0.08, delta=TOL)
+        self.assertAlmostEqual(b[2], -0.05 - 4 * h, delta=TOL)
+        self.assertAlmostEqual(b[3], 0.75 + 4 * h, delta=TOL)
 
     def test_identical_for_any_thread_count(self):
         rng = np.random.default_rng(7)
@@ -293,6 +313,75 @@ class TestMetaballField(unittest.TestCase):
         image = self.sample(poly)
         expected = metaball(grid_points(image), [(0.0, 0.0, 0.0)], [0.5], [1.0], 0.3)
         np.testing.assert_allclose(values(image), expected, rtol=0, atol=TOL)
+
+    def test_explicit_bounds_are_the_grid(self):
+        # Explicit bounds: the corners are grid points, whatever the particles (unchanged).
+        image = self.sample(make_particles([(5.0, 5.0, 5.0)]))
+        self.assertEqual(image.GetOrigin(), (self.bounds[0], self.bounds[2], self.bounds[4]))
+        self.assertEqual(image.GetSpacing(), tuple(
+            (self.bounds[2 * a + 1] - self.bounds[2 * a]) / (self.dims[a] - 1) for a in range(3)))
+        self.assertEqual(image.GetDimensions(), self.dims)
+
+    def test_sample_spacing(self):
+        # Uniform spacing: the fewest points covering the box, centred on it.
+        field = vtkMetaballField()
+        field.SetInputData(make_particles([(0.0, 0.0, 0.0)]))
+        field.SetModelBounds(0.0, 1.0, 0.0, 0.5, 0.0, 0.33)
+        field.SetSampleSpacing(0.1)
+        field.Update()
+        image = field.GetOutput()
+        self.assertEqual(image.GetDimensions(), (11, 6, 5))
+        self.assertEqual(image.GetSpacing(), (0.1, 0.1, 0.1))
+        np.testing.assert_allclose(image.GetOrigin(), (0.0, 0.0, 0.165 - 0.2), rtol=0, atol=TOL)
+
+    def test_automatic_bounds_over_all_time_steps(self):
+        # The rotation scene's balls sweep a circle: the automatic box holds every ball's
+        # support at every time step (their union), plus 4 cells, and is the same at every time.
+        source = vtkPaperSceneSource()
+        source.SetSceneToRotation()
+        source.SetFramesPerRevolution(12)
+        source.SetRevolutions(1.0)
+        field = vtkMetaballField()
+        field.SetInputConnection(source.GetOutputPort())
+        field.SetSampleSpacing(0.05)
+        support = np.array([np.inf, -np.inf] * 3)
+        for k in range(13):
+            source.UpdateTimeStep(k / 12.0)
+            out = source.GetOutput()
+            x = vtk_to_numpy(out.GetPoints().GetData())
+            r = vtk_to_numpy(out.GetPointData().GetArray("Radius"))[:, None]
+            support[0::2] = np.minimum(support[0::2], (x - r).min(0))
+            support[1::2] = np.maximum(support[1::2], (x + r).max(0))
+        grids = set()
+        for t in (0.5, 0.0, 0.25):
+            field.UpdateTimeStep(t)
+            image = field.GetOutput()
+            grids.add((image.GetOrigin(), image.GetDimensions(), image.GetSpacing()))
+        self.assertEqual(len(grids), 1)
+        b = np.array(image.GetBounds())
+        margin = 4 * 0.05
+        np.testing.assert_array_less(b[0::2], support[0::2] - margin + 1e-9)
+        np.testing.assert_array_less(support[1::2] + margin - 1e-9, b[1::2])
+        # centred, at most one cell more than needed
+        np.testing.assert_array_less(b[1::2] - b[0::2], support[1::2] - support[0::2] +
+                                     2 * margin + 0.05 + 1e-9)
+        np.testing.assert_allclose(0.5 * (b[0::2] + b[1::2]),
+                                   0.5 * (support[0::2] + support[1::2]), rtol=0, atol=1e-12)
+        # f = -T on the grid's faces: no ball reaches them at any time
+        for t in np.arange(13) / 12.0:
+            field.UpdateTimeStep(t)
+            f = values(field.GetOutput()).reshape(field.GetOutput().GetDimensions()[::-1])
+            for face in (f[0], f[-1], f[:, 0], f[:, -1], f[:, :, 0], f[:, :, -1]):
+                self.assertEqual(face.max(), -0.3)
+
+    def test_automatic_bounds_without_particles(self):
+        field = vtkMetaballField()
+        log = MessageLog(field)
+        field.SetInputData(make_particles([]))
+        field.SetSampleDimensions(5, 5, 5)
+        field.Update()
+        self.assertEqual(field.GetOutput().GetBounds(), (-1.0, 1.0, -1.0, 1.0, -1.0, 1.0))
+        self.assertTrue(any("Automatic bounds" in w for w in log.warnings), log.warnings)
 
     def test_temporal_input_moves_the_field(self):
         source = vtkPaperSceneSource()
