@@ -38,3 +38,13 @@ set_tests_properties(Plugin.TestPluginPVDSeries PROPERTIES
     "PYTHONPATH=${SURFACETRACKING_PYTHONPATH};PYTHONDONTWRITEBYTECODE=1;SURFACETRACKING_PLUGIN=${SURFACETRACKING_PLUGIN_DIR}/SurfaceTracking.so"
   LABELS plugin
   TIMEOUT 60)
+
+# A particle series (the tiny SPH scene) through the PVD reader, Metaball Field's automatic
+# bounds and the tracker.
+add_test(NAME Plugin.TestPluginParticleSeries
+  COMMAND "${SURFACETRACKING_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginParticleSeries.py")
+set_tests_properties(Plugin.TestPluginParticleSeries PROPERTIES
+  ENVIRONMENT
+    "PYTHONDONTWRITEBYTECODE=1;SURFACETRACKING_PLUGIN=${SURFACETRACKING_PLUGIN_DIR}/SurfaceTracking.so;SURFACETRACKING_DATA=${CMAKE_SOURCE_DIR}/Testing/Data"
+  LABELS plugin
+  TIMEOUT 60)
