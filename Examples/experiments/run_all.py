@@ -32,11 +32,12 @@ import exp5_weighting  # noqa: E402
 import exp6_adaptive  # noqa: E402
 import exp7_convergence  # noqa: E402
 import exp8_timing  # noqa: E402
+import exp9_fluid  # noqa: E402
 import runner  # noqa: E402
 import scenes  # noqa: E402
 
 MODULES = [exp1_translation, exp2_rotation, exp3_fairing, exp4_orbit, exp5_weighting,
-           exp6_adaptive, exp7_convergence, exp8_timing, attributes]
+           exp6_adaptive, exp7_convergence, exp8_timing, attributes, exp9_fluid]
 
 
 def machine():

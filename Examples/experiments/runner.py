@@ -9,6 +9,7 @@ Runs are plain dicts (make_run); execute() deduplicates them (two experiments as
 run share it), runs them in a process pool, and returns {key: result}.
 """
 import argparse
+import importlib
 import json
 import multiprocessing
 import os
@@ -219,6 +220,8 @@ def run_one(run):
 
 
 def _cost(run):
+    if 'cost' in run:  # a run of another kind (e.g. fluid.py) states its own
+        return run['cost']
     s = run['sim']
     g = s['grid'] if s['scene'] != 'orbit' else s['grid'] / 2.0
     fair = 1 + s['params'].get('FairingIterations', 10) / 10.0
@@ -227,6 +230,11 @@ def _cost(run):
 
 def _worker(run):
     t0 = time.time()
+    if run.get('module'):  # a run of another kind: its module's run_one, its own headline
+        r = importlib.import_module(run['module']).run_one(run)
+        print('  done %-75s %6.1f s  %s' % (r['label'], time.time() - t0, r.get('headline', '')),
+              flush=True)
+        return r
     r = run_one(run)
     print('  done %-75s %6.1f s  mean %.3g%%' % (r['label'], time.time() - t0,
                                                  summary(r)['mean']), flush=True)

@@ -40,7 +40,10 @@ set(surfacetracking_experiments_env
   "SURFACETRACKING_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary/Experiments")
 
 set(surfacetracking_experiment_tests)
-foreach (name IN ITEMS TestExperimentNumbers TestExperimentRunAll)
+# TestFluidHarness: the fluid experiment's measures; TestFluidTargets: issue 11's targets on the
+# tiny SPH scene, expected failures until the numerics meet them.
+foreach (name IN ITEMS TestExperimentNumbers TestExperimentRunAll TestFluidHarness
+    TestFluidTargets)
   add_test(NAME "Experiments.${name}"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${name}.py")
   list(APPEND surfacetracking_experiment_tests "Experiments.${name}")

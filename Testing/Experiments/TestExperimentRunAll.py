@@ -23,6 +23,8 @@ EXPECTED = {
     'exp7_convergence': ['exp7_convergence.csv', 'exp7_convergence.png'],
     'exp8_timing': ['exp8_timing.csv', 'exp8_timing.png'],
     'attributes': ['attributes.csv', 'attributes.png'],
+    'exp9_fluid': ['exp9_fluid.csv', 'exp9_fluid.png', 'exp9_fluid_tiny.png',
+                   'exp9_fluid/tiny_container_ceiling_series.csv'],
 }
 
 
