@@ -8,7 +8,7 @@ vtkSurfaceTracker velocity method runs by name (GetVelocityMethodFromName), and 
 CEILING: the mesh advected with the particles' own velocity (Shepard-interpolated), then
 projected onto the surface (the best a tracker that follows the material can do).
 
-The measures (issue 11), at every frame:
+The measures (issue 11), every MEASURE_EVERY frames and at the checkpoints:
 - labels: each particle carries the 0.1 m band of its x at the start (floor(x0 / LABEL_BAND));
   the initial mesh takes the labels of its nearest particles (the majority within LABEL_RADIUS,
   else the nearest one) as an integer point array `Label` on the Surface input, which the
@@ -19,8 +19,7 @@ The measures (issue 11), at every frame:
   (VTK's vtkShepardKernel, power 2) from the particles within the kernel support;
 - stopped: the share of vertices with Status 1 (outside the grid) or 2 (degenerate);
 - coverage: the share of a fresh Flying Edges contour's points within COVERAGE_CELLS grid cells
-  of the tracked mesh's triangles (vtkDistancePolyDataFilter), every COVERAGE_EVERY frames and at
-  the checkpoints; beside it the surface distance: the tracked vertices' distance to the fresh
+  of the tracked mesh's triangles (vtkDistancePolyDataFilter); beside it the surface distance: the tracked vertices' distance to the fresh
   contour (median and 95th percentile, in cells);
 - mesh quality: 1st percentile of the triangles' minimum angles, edge length p99 / median;
 - largest step: the longest vertex displacement of a step over the fastest particle's path in
@@ -54,7 +53,8 @@ LABEL_BAND = 0.1         # m: a particle's label is floor(x0 / LABEL_BAND)
 LABEL_BANDS = {'tiny': 0.05}
 LABEL_RADIUS = 0.04      # m: a vertex's reference label is the majority within this radius
 COVERAGE_CELLS = 1.5     # a fresh contour point is covered within this many cells of the mesh
-COVERAGE_EVERY = 5       # frames between coverage measures (and at every checkpoint)
+MEASURE_EVERY = 5        # frames between the measures but % stopped and the largest step
+#                          (which are taken every frame), and at every checkpoint
 CHECKPOINTS = [0.2, 0.6, 1.4]  # s, and the last frame
 BOUNDS = {  # the field's box
     'container': 'ModelBounds = the container (as in issue 11: the fluid touches the grid faces)',
@@ -435,13 +435,13 @@ def run_one(run):
         series['step_ratio'][k] = float(np.linalg.norm(new - pts, axis=1).max() /
                                         max(fastest, 1e-300))
         pts = new
-        v_ref, valid = p_next.shepard_velocity(pts, support)
         series['stopped'][k] = float(np.mean((status == 1) | (status == 2)))
-        series['labels'][k] = label_agreement(carried, p_next, pts)
-        series['velerr'][k] = velocity_error(vel, v_ref, valid)
-        series['angle_p1'][k] = float(np.percentile(runner.triangle_min_angles(pts, tris), 1))
-        series['edge_ratio'][k] = edge_ratio(pts, edges)
-        if k % COVERAGE_EVERY == 0 or k in cp_index:
+        if k % MEASURE_EVERY == 0 or k in cp_index:
+            v_ref, valid = p_next.shepard_velocity(pts, support)
+            series['labels'][k] = label_agreement(carried, p_next, pts)
+            series['velerr'][k] = velocity_error(vel, v_ref, valid)
+            series['angle_p1'][k] = float(np.percentile(runner.triangle_min_angles(pts, tris), 1))
+            series['edge_ratio'][k] = edge_ratio(pts, edges)
             if ceiling:
                 image = field.GetOutput()
             else:

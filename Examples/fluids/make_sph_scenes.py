@@ -43,7 +43,7 @@ GL_PRELOAD = '/lib/x86_64-linux-gnu/libGLdispatch.so.0'
 
 PARTICLE_RADIUS = 0.01  # r, metres (particle spacing 2r)
 FPS = 25
-TIME_STEP = 0.001       # fixed DFSPH step, s (CFL ~0.4 at 3 m/s)
+TIME_STEP = 0.001       # fixed DFSPH step, s (CFL ~0.4 at 3 m/s); a scene may set its own
 
 
 def _box(lo, hi):
@@ -69,8 +69,10 @@ SCENES = {
                 _box((0.5, 0.0, 0.0), (0.8, 0.4, 0.36)),
                 _box((0.8, 0.0, 0.0), (1.1, 0.4, 0.24)),
                 _box((1.1, 0.0, 0.0), (1.4, 0.4, 0.12))],
-        fluid_boxes=[_box((0.0, 0.0, 0.48), (0.46, 0.4, 1.0))],
-        viscosity=dict(method='weiler2018', value=0.05), duration=4.0),
+        fluid_boxes=[_box((0.0, 0.0, 0.48), (0.46, 0.4, 0.86))],
+        # explicit viscosity 0.05 m^2/s (honey-like; its stability limit is about 4 ms here),
+        # a 2 ms step: [Weiler et al. 2018]'s implicit viscosity took too long on 2 shared cores
+        viscosity=dict(method='standard', value=0.05), duration=3.0, time_step=0.002),
     'drop': dict(
         title='a drop falling into a pool',
         container=_box((0.0, 0.0, 0.0), (0.5, 0.5, 0.5)),
@@ -124,7 +126,7 @@ def solver_scene(spec, models):
                                  translation=s['centre'], scale=[s['radius']] * 3,
                                  initialVelocity=s.get('velocity', [0.0, 0.0, 0.0])))
     cfg = dict(particleRadius=PARTICLE_RADIUS, numberOfStepsPerRenderUpdate=1, simulationMethod=4,
-               gravitation=[0.0, 0.0, -9.81], timeStepSize=TIME_STEP, cflMethod=0,
+               gravitation=[0.0, 0.0, -9.81], timeStepSize=time_step(spec), cflMethod=0,
                boundaryHandlingMethod=2, enableZSort=False, stopAt=spec['duration'],
                DFSPH=dict(minIterations=2, maxIterations=100, maxError=0.05,
                           maxIterationsV=100, maxErrorV=0.1, enableDivergenceSolver=True))
@@ -139,6 +141,10 @@ def solver_scene(spec, models):
 VENV_MODELS = '$VENV/bin/data/models'  # where the wheel's models are, in the saved scene.json
 
 
+def time_step(spec):
+    return spec.get('time_step', TIME_STEP)
+
+
 def spec_hash(name):
     """Of everything that makes the scene's data: its solver input, frame rate, solver version."""
     text = json.dumps(dict(scene=solver_scene(SCENES[name], 'MODELS'), fps=FPS, solver=SOLVER),
@@ -147,7 +153,7 @@ def spec_hash(name):
 
 
 # --- the child: run the solver, keep every frame ----------------------------------------------
-def simulate(scene_file, npz, duration):
+def simulate(scene_file, npz, duration, dt):
     """Runs in the virtual environment: the scene to `npz` (times, ids, positions, velocities
     per frame, sorted by particle id)."""
     import pysplishsplash as sph
@@ -158,7 +164,7 @@ def simulate(scene_file, npz, duration):
     base.initSimulation()
     fluid = sph.Simulation.getCurrent().getFluidModel(0)
     n = fluid.numActiveParticles()
-    per_frame = int(round(1.0 / (FPS * TIME_STEP)))
+    per_frame = int(round(1.0 / (FPS * dt)))
     frames = int(round(duration * FPS))
     ids = np.empty((frames + 1, n), dtype=np.int32)
     pos = np.empty((frames + 1, n, 3), dtype=np.float32)
@@ -284,7 +290,8 @@ def generate(name, cache, venv, force=False):
     env = dict(os.environ, LD_PRELOAD=GL_PRELOAD)
     with open(os.path.join(folder, 'solver.log'), 'w') as log:
         child = subprocess.Popen(['nice', python, os.path.abspath(__file__), '--simulate',
-                                  scene_file, '--npz', npz, '--duration', str(spec['duration'])],
+                                  scene_file, '--npz', npz, '--duration', str(spec['duration']),
+                                  '--dt', repr(time_step(spec))],
                                  env=env, stdout=subprocess.PIPE, stderr=log, text=True)
         for line in child.stdout:  # our progress lines; the solver's own output goes to the log
             if line.startswith('  t = '):
@@ -307,7 +314,7 @@ def generate(name, cache, venv, force=False):
     with open(scene_file, 'w') as f:  # the solver's input, without this machine's paths
         json.dump(solver_scene(spec, VENV_MODELS), f, indent=1)
     info = dict(name=name, title=spec['title'], hash=spec_hash(name), solver=SOLVER,
-                particle_radius=PARTICLE_RADIUS, fps=FPS, time_step=TIME_STEP,
+                particle_radius=PARTICLE_RADIUS, fps=FPS, time_step=time_step(spec),
                 duration=spec['duration'], frames=len(entries), particles=int(pos.shape[1]),
                 container=spec['container']['lo'] + spec['container']['hi'],
                 particle_bounds=[float(v) for v in (*pos.reshape(-1, 3).min(0),
@@ -344,9 +351,10 @@ def main(argv=None):
     p.add_argument('--simulate', help=argparse.SUPPRESS)
     p.add_argument('--npz', help=argparse.SUPPRESS)
     p.add_argument('--duration', type=float, help=argparse.SUPPRESS)
+    p.add_argument('--dt', type=float, default=TIME_STEP, help=argparse.SUPPRESS)
     a = p.parse_args(argv)
     if a.simulate:
-        simulate(a.simulate, a.npz, a.duration)
+        simulate(a.simulate, a.npz, a.duration, a.dt)
         return 0
     if a.list:
         for name, spec in SCENES.items():

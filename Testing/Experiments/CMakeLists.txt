@@ -52,3 +52,6 @@ set_tests_properties(${surfacetracking_experiment_tests} PROPERTIES
   ENVIRONMENT "${surfacetracking_experiments_env}"
   LABELS experiments
   TIMEOUT 180)
+# every experiment at --quick size, the fluid one included (about 1 min unloaded; the machine is
+# shared)
+set_tests_properties(Experiments.TestExperimentRunAll PROPERTIES TIMEOUT 420)
