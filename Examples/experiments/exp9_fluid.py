@@ -42,6 +42,7 @@ def build_parser():
                    '; '.join('%s = %s' % kv for kv in fluid.BOUNDS.items()))
     p.add_argument('--cache', default=os.path.join(fluid.ROOT, 'out', 'fluids'),
                    help='generated scenes (default %(default)s)')
+    p.add_argument('--until', type=float, help='track until this time (s; default: every frame)')
     p.add_argument('--no-render', action='store_true', help='no VTK renderings')
     return p
 
@@ -86,14 +87,15 @@ def _runs(args):
     out = []
     render_m = default_method()
     for scene, pvd in scenes(args):
-        times = fluid.particle_series.read_pvd(pvd)
-        cps = fluid.checkpoints([t for t, _ in times])
+        times = [t for t, _ in fluid.particle_series.read_pvd(pvd)
+                 if args.until is None or t <= args.until + 1e-9]
+        cps = fluid.checkpoints(times)
         for b in bounds_modes(args):
             for m in methods(args):
                 render = cps if (m in (render_m, fluid.CEILING) and b == bounds_modes(args)[0]) \
                     else ()
                 out.append((scene, b, m, fluid.make_run(scene, pvd, m, b, quick=args.quick,
-                                                        render_times=render)))
+                                                        render_times=render, until=args.until)))
     return out
 
 

@@ -347,10 +347,11 @@ SERIES = ('stopped', 'labels', 'velerr', 'coverage', 'dist_med', 'dist_p95', 'an
           'edge_ratio', 'step_ratio')
 
 
-def make_run(scene, pvd, method, bounds, out=None, quick=False, render_times=()):
-    """A run for runner.execute (module fluid): one scene, one method (or CEILING), one box."""
+def make_run(scene, pvd, method, bounds, out=None, quick=False, render_times=(), until=None):
+    """A run for runner.execute (module fluid): one scene, one method (or CEILING), one box,
+    tracked through the frames up to `until` (s; default all)."""
     sim = dict(kind='fluid', scene=scene, pvd=os.path.abspath(pvd), method=method, bounds=bounds,
-               quick=bool(quick))
+               quick=bool(quick), until=until)
     info = scene_info(pvd)
     return dict(sim=sim, module='fluid', label='%s/%s [%s bounds]' % (scene, method, bounds),
                 cost=info['particles'] * info['frames'] * (0.5 if method == CEILING else 1.0),
@@ -366,6 +367,8 @@ def run_one(run):
     info = scene_info(sim['pvd'])
     source = particle_series.ParticleSeries(sim['pvd'])
     times = np.array(source.times)
+    if sim.get('until') is not None:
+        times = times[times <= sim['until'] + 1e-9]
     r = info['particle_radius']
     support = KERNEL_RADIUS * r
     field = make_field(source, info, sim['bounds'])
