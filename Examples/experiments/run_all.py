@@ -10,7 +10,9 @@ several experiments are tracked once; independent runs go to --jobs processes (o
 the timing runs (experiment 8) run alone at the end. Writes OUT/report.md (every table, the
 parameters, the machine), OUT/<experiment>.md/.csv/.png, OUT/<experiment>/... (series, .pvd).
 Each experiment is also a script of its own (e.g. exp3_fairing.py --help) writing the same files.
-Full size: about 10 minutes with --jobs 2 on 2 cores (measured 10.1 min at bc0a6f0); --quick: seconds (numbers not meaningful).
+Full size: experiments 1-8 about 10 minutes with --jobs 2 on 2 cores (measured 10.1 min at
+bc0a6f0); experiment 9 generates the fluid scenes on its first run (Examples/fluids, minutes each)
+and tracks 30 runs on them (see RESULTS.md); --quick: seconds (numbers not meaningful).
 """
 import argparse
 import datetime
