@@ -1,7 +1,9 @@
-"""Issue 11's targets on the tiny SPH scene, for the tracker's defaults: EXPECTED FAILURES today.
+"""Issue 11's targets on the tiny SPH scene, for the tracker's defaults.
 
 These are the numerics' targets (walls, flat regions, a velocity that follows non-rigid flow),
-not the harness's: each test is marked `unittest.expectedFailure` until the numerics meet it.
+not the harness's: a test not met yet is marked `unittest.expectedFailure` until the numerics
+meet it. Since the walls and flat-regions change (25d11d6) no vertex is lost and labels are
+carried at least as well as by normal velocity and at 0.6 of the ceiling on this scene.
 When a change makes one pass, unittest reports an "unexpected success" and this test FAILS:
 remove that test's decorator then (and keep it passing).
 
@@ -34,12 +36,10 @@ def default_method():
 
 
 class Targets(unittest.TestCase):
-    @unittest.expectedFailure  # numerics: walls and flat regions (issue 11, items 3 and 4)
     def test_no_vertex_lost(self):
         cp, r = rows(default_method())
         self.assertLessEqual(np.nanmax(r['series']['stopped']), 0.01)  # at most 1 %, every frame
 
-    @unittest.expectedFailure  # numerics: a velocity that follows non-rigid flow (item 5)
     def test_labels_better_than_normal_and_0_6_of_the_ceiling(self):
         d, _ = rows(default_method())
         n, _ = rows('normal')
