@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace surftrack
 {
@@ -229,6 +230,38 @@ GridField FrameField(
   }
   return GridField(
     { dims[0], dims[1], dims[2] }, o, Vec3(spacing[0], spacing[1], spacing[2]), std::move(values));
+}
+
+std::string MissingArray(vtkImageData* image, const char* name)
+{
+  if (!name)
+  {
+    return std::string();
+  }
+  std::string names;
+  vtkPointData* pd = image->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    if (pd->GetArray(a) && pd->GetArrayName(a))
+    {
+      names += std::string(names.empty() ? "" : ", ") + "'" + pd->GetArrayName(a) + "'";
+    }
+  }
+  return std::string("the field input has no numeric array named '") + name +
+    "' (the array to track, SetInputArrayToProcess); " +
+    (names.empty() ? std::string("it has no numeric point arrays")
+                   : "its numeric point arrays: " + names);
+}
+
+std::string OutsideGridWarning(vtkImageData* image, std::size_t outside, std::size_t total)
+{
+  double b[6];
+  image->GetBounds(b);
+  std::ostringstream s;
+  s << outside << " of the " << total << " vertices of the surface input lie outside the field's "
+    << "grid (bounds " << b[0] << ".." << b[1] << ", " << b[2] << ".." << b[3] << ", " << b[4]
+    << ".." << b[5] << "): they stay as given (Status OUTSIDE_GRID); a larger grid tracks them";
+  return s.str();
 }
 
 InitialMesh MakeInitialMesh(

@@ -15,6 +15,7 @@
 #include "vtkType.h"
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,15 @@ namespace adapter
 /// spacing). nonFinite counts the non-finite values copied.
 SURFACETRACKINGFILTERS_EXPORT GridField FrameField(
   vtkImageData* image, vtkDataArray* scalars, std::string& error, vtkIdType& nonFinite);
+
+/// The error for a field array asked for by `name` (SetInputArrayToProcess) that `image` does
+/// not have as a numeric array, with the numeric point arrays it has; empty when name is null.
+SURFACETRACKINGFILTERS_EXPORT std::string MissingArray(vtkImageData* image, const char* name);
+
+/// The warning for `outside` of the `total` vertices of the surface input outside the grid of
+/// `image`, with its bounds.
+SURFACETRACKINGFILTERS_EXPORT std::string OutsideGridWarning(
+  vtkImageData* image, std::size_t outside, std::size_t total);
 
 /// The mesh the tracker starts from.
 struct InitialMesh

@@ -450,6 +450,17 @@ int vtkSurfaceTracker::RequestData(
     return fail(partial);
   }
   vtkDataArray* scalars = image ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
+  if (image && !scalars)
+  {
+    vtkInformation* asked = this->GetInputArrayInformation(0);
+    const std::string missing = surftrack::adapter::MissingArray(image,
+      asked && asked->Has(vtkDataObject::FIELD_NAME()) ? asked->Get(vtkDataObject::FIELD_NAME())
+                                                       : nullptr);
+    if (!missing.empty())
+    {
+      return fail(missing);
+    }
+  }
   std::string error;
   vtkIdType nonFinite = 0;
   in.Next = surftrack::adapter::FrameField(image, scalars, error, nonFinite);
@@ -536,6 +547,13 @@ bool vtkSurfaceTracker::StartTracking(
   }
   in.Tracker.Start(in.Next, std::move(initial.points), std::move(initial.triangles),
     surftrack::adapter::MakeOptions(this), SMPFor, surftrack::adapter::LocatorSearch);
+  const auto& status = in.Tracker.Status();
+  const auto outside =
+    std::count(status.begin(), status.end(), surftrack::VertexStatus::OutsideGrid);
+  if (outside > 0)
+  {
+    vtkWarningMacro(<< surftrack::adapter::OutsideGridWarning(image, outside, status.size()));
+  }
   in.Frame = std::move(in.Next);
   in.Stopped = false;
   this->CachedIndex = in.RequestedIndex;

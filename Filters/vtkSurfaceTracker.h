@@ -40,7 +40,8 @@
  * Output point arrays (added to every array of the input mesh): Velocity (3), NormalSpeed (along
  * the outward normal -grad f/|grad f|, i.e. fields larger inside, as metaballs and densities),
  * Residual (least-squares residual, velocity units), Determinacy (sigma_min/sigma_max of the
- * weighted system, in [0,1]), SurfaceDistance ((f - iso)/|grad f| at the output position),
+ * weighted system, in [0,1]), SurfaceDistance ((f - iso)/|grad f| at the output position; NaN
+ * where it cannot be computed: outside the grid, or where the gradient vanishes),
  * FairingDisplacement (length moved by fairing in the last step), Displacement (3, from the input
  * position), Status (unsigned char, see VertexStatus). Field data: TrackedTime.
  *

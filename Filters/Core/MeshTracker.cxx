@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace surftrack
 {
@@ -281,7 +282,14 @@ void MeshTracker::SurfaceMeasures(const GridField& field, std::vector<double>& n
   std::vector<double>& surfaceDistance, const ParallelFor& parallelFor) const
 {
   normalSpeed.assign(this->X.size(), 0.0);
-  surfaceDistance.assign(this->X.size(), 0.0);
+  surfaceDistance.assign(this->X.size(), std::numeric_limits<double>::quiet_NaN());
+  // No surface of the grid is farther than its diagonal: a first-order distance beyond it is
+  // that of a gradient that vanishes (the flat region of a field of compact support), not a
+  // distance.
+  const auto& dims = field.Dimensions();
+  const double diagonal = Vec3((dims[0] - 1) * field.Spacing()[0],
+    (dims[1] - 1) * field.Spacing()[1], (dims[2] - 1) * field.Spacing()[2])
+                            .norm();
   parallelFor(this->X.size(), [&](std::size_t begin, std::size_t end) {
     Jet jet;
     for (std::size_t i = begin; i < end; ++i)
@@ -294,7 +302,11 @@ void MeshTracker::SurfaceMeasures(const GridField& field, std::vector<double>& n
       if (gnorm > 0.0 && std::isfinite(gnorm) && std::isfinite(jet.f))
       {
         normalSpeed[i] = -this->V[i].dot(jet.g) / gnorm; // outward = -grad f / |grad f|
-        surfaceDistance[i] = (jet.f - this->Opt.iso) / gnorm;
+      }
+      const double distance = (jet.f - this->Opt.iso) / gnorm;
+      if (!NoDirection(field, jet.f, this->Opt.iso, gnorm) && std::abs(distance) <= diagonal)
+      {
+        surfaceDistance[i] = distance;
       }
     }
   });

@@ -69,8 +69,11 @@ public:
 
   /// At each point, on `field` (the frame of the last Start() or Step()): the speed along the
   /// outward normal -grad f / |grad f| (L/T; outward for fields larger inside, as metaballs) and
-  /// the first-order distance (f - iso) / |grad f| to the surface (L); 0 where the gradient is
-  /// zero or a value is not finite, or the point is outside the grid. #V each.
+  /// the first-order distance (f - iso) / |grad f| to the surface (L). The speed is 0 where the
+  /// gradient is zero or a value is not finite, or the point is outside the grid; the distance
+  /// is NaN where it cannot be computed: there, where the gradient gives no direction
+  /// (NoDirection, Projection.h), and where it would exceed the grid's diagonal (a vanishing
+  /// gradient, as in the flat region of a field of compact support). #V each.
   void SurfaceMeasures(const GridField& field, std::vector<double>& normalSpeed,
     std::vector<double>& surfaceDistance, const ParallelFor& parallelFor = SerialFor) const;
 

@@ -67,6 +67,13 @@ Vec3 MoveInBox(const GridField& field, const Vec3& x, const Vec3& d)
   return field.Contains(y) ? y : ClampToBox(field, y);
 }
 
+bool NoDirection(const GridField& field, double f, double iso, double gnorm)
+{
+  const double scale = std::max(std::abs(f), std::abs(iso));
+  return !(gnorm > 0.0) || !std::isfinite(gnorm) || !std::isfinite(f - iso) ||
+    gnorm * field.MeanSpacing() < 1e-9 * scale;
+}
+
 ProjectionResult ProjectOntoLevelSet(
   const GridField& field, double iso, Vec3& x, int maxIterations, double tolerance, double maxStep)
 {
@@ -84,9 +91,7 @@ ProjectionResult ProjectOntoLevelSet(
     // Round-off of a constant field is not a direction: a gradient whose change over a grid
     // cell is below 1e-9 of the values involved, or one that would send the point more than a
     // million capped steps away.
-    const double scale = std::max(std::abs(jet.f), std::abs(iso));
-    if (!(gg > 0.0) || !std::isfinite(gg) || !std::isfinite(r) ||
-      std::sqrt(gg) * field.MeanSpacing() < 1e-9 * scale ||
+    if (NoDirection(field, jet.f, iso, std::sqrt(gg)) ||
       std::abs(r) > 1e6 * maxStep * std::sqrt(gg))
     {
       return ProjectionResult::Degenerate;

@@ -69,6 +69,11 @@ struct ProjectionLimits
   double maxStep;   ///< length units
 };
 
+/// True when the gradient g (its length gnorm) at a point with value f gives no direction to the
+/// surface f = iso: zero or non-finite, f - iso not finite, or the round-off of a constant field
+/// (its change over a grid cell below 1e-9 of the values involved, max(|f|, |iso|)).
+bool NoDirection(const GridField& field, double f, double iso, double gnorm);
+
 /// True when a projection put x on the surface: converged, or out of iterations within a tenth
 /// of a cell (first-order distance |f - iso| / |grad f|). Otherwise there is no surface within
 /// reach, as when the iso value is outside the field's range and Newton climbs to an extremum.

@@ -36,8 +36,10 @@ def assert_all_finite(test, poly):
     test.assertTrue(np.isfinite(points(poly)).all(), 'non-finite output points')
     pd = poly.GetPointData()
     for i in range(pd.GetNumberOfArrays()):
-        test.assertTrue(np.isfinite(vtk_to_numpy(pd.GetArray(i))).all(),
-                        'non-finite values in ' + pd.GetArrayName(i))
+        v = vtk_to_numpy(pd.GetArray(i))
+        if pd.GetArrayName(i) == 'SurfaceDistance':
+            v = np.where(np.isnan(v), 0.0, v)  # NaN where it cannot be computed (never +-inf)
+        test.assertTrue(np.isfinite(v).all(), 'non-finite values in ' + pd.GetArrayName(i))
 
 
 class OutputTest(unittest.TestCase):
@@ -360,7 +362,8 @@ class BadInputTest(unittest.TestCase):
         tracker, msg = self.tracker_on(src)
         tracker.SetInputArrayToProcess(0, 0, 0, 0, 'no_such_array')
         tracker.UpdateTimeStep(0.1)
-        self.assertTrue(msg.errors)
+        self.assertTrue(any("no numeric array named 'no_such_array'" in e for e in msg.errors),
+                        msg.errors)
         self.assertEqual(tracker.GetOutput().GetNumberOfPoints(), 0)
 
     def test_single_time_step_and_static_field(self):
@@ -453,6 +456,7 @@ class BadInputTest(unittest.TestCase):
         self.assertTrue((point_array(out, 'Status') == 2).all())
         np.testing.assert_array_equal(points(out), points(sphere.GetOutput()))
         assert_all_finite(self, out)
+        self.assertTrue(np.isnan(point_array(out, 'SurfaceDistance')).all())  # no gradient
 
     def test_non_finite_mesh_points(self):
         for method in (vtkSurfaceTracker.CURVATURE_INVARIANCE, vtkSurfaceTracker.RIGID_COMPLETION):
@@ -478,7 +482,12 @@ class BadInputTest(unittest.TestCase):
             self.assertTrue(np.isfinite(points(out)[good]).all())
             pd = out.GetPointData()
             for k in range(pd.GetNumberOfArrays()):
-                self.assertTrue(np.isfinite(vtk_to_numpy(pd.GetArray(k))).all(), pd.GetArrayName(k))
+                v = vtk_to_numpy(pd.GetArray(k))
+                if pd.GetArrayName(k) == 'SurfaceDistance':
+                    # none at a non-finite point (it was 0 there)
+                    self.assertTrue(np.isnan(v[~good]).all() and np.isfinite(v[good]).all())
+                    continue
+                self.assertTrue(np.isfinite(v).all(), pd.GetArrayName(k))
             # The ball moved by 0.08 along x: the finite points followed.
             self.assertAlmostEqual(float(np.mean(point_array(out, 'Displacement')[good, 0])), 0.08,
                                    delta=0.01)
@@ -498,6 +507,9 @@ class BadInputTest(unittest.TestCase):
         outside = status == 1
         np.testing.assert_array_equal(points(out)[outside], points(sphere.GetOutput())[outside])
         assert_all_finite(self, out)
+        self.assertTrue(np.isnan(point_array(out, 'SurfaceDistance')[outside]).all())
+        self.assertTrue(any('%d of the %d vertices' % (outside.sum(), len(status)) in w
+                            for w in msg.warnings), msg.warnings)
 
 
 if __name__ == '__main__':

@@ -315,11 +315,15 @@ inline std::array<vtkIdType, 5> CheckOutput(
       {
         continue;
       }
+      // SurfaceDistance is NaN where it cannot be computed (never +-inf).
+      const bool distance = data == out->GetPointData() && array->GetName() &&
+        std::string(array->GetName()) == "SurfaceDistance";
       bool finite = true;
       for (vtkIdType v = 0; v < array->GetNumberOfValues() && finite; ++v)
       {
-        finite = std::isfinite(array->GetComponent(v / array->GetNumberOfComponents(),
-          static_cast<int>(v % array->GetNumberOfComponents())));
+        const double value = array->GetComponent(
+          v / array->GetNumberOfComponents(), static_cast<int>(v % array->GetNumberOfComponents()));
+        finite = std::isfinite(value) || (distance && std::isnan(value));
       }
       Check(finite, name + ": non-finite values in array " + array->GetName());
     }

@@ -203,8 +203,11 @@ class FieldInputTest(Case):
         self.run_case(case)
 
     def test_missing_named_array(self):
+        # Issue 11, item 7: the error names the missing array and the arrays there are.
         def case():
-            return rejected(ball_source(), sphere_mesh(), ['no point scalars'], 'no_such_array')
+            return rejected(ball_source(), sphere_mesh(),
+                            ["no numeric array named 'no_such_array'", "arrays: 'f'"],
+                            'no_such_array')
         self.run_case(case)
 
     def three_components(self, active):
@@ -238,7 +241,7 @@ class FieldInputTest(Case):
                     a.SetValue(i, 'x%d' % i)
                 img.GetPointData().AddArray(a)
             src = ImageEditSource(ball(), TIMES, edit)
-            return rejected(src, sphere_mesh(), ['no point scalars'], 'labels')
+            return rejected(src, sphere_mesh(), ["no numeric array named 'labels'"], 'labels')
         self.run_case(case)
 
     # Bug 2 of docs/ROBUSTNESS.md, fixed: an array whose tuple count is not the grid's point
@@ -634,8 +637,14 @@ class MeshTest(Case):
             mesh = sphere_mesh((3.0, 0, 0), 0.6)
             out, msg, _ = track_ball(mesh=mesh)
             s = summary(out, msg, mesh)
-            assert s['status'] == {1: mesh.GetNumberOfPoints()}, s['status']
+            n = mesh.GetNumberOfPoints()
+            assert s['status'] == {1: n}, s['status']
             np.testing.assert_array_equal(points_of(out), points_of(mesh))
+            # Issue 11, item 7: how many are outside, and no distance where none is computed.
+            assert has(msg.warnings, '%d of the %d vertices' % (n, n), 'outside the field'), \
+                msg.warnings
+            d = vtk_to_numpy(out.GetPointData().GetArray('SurfaceDistance'))
+            assert np.isnan(d).all(), d[:5]
             return s
         self.run_case(case)
 
@@ -649,6 +658,11 @@ class MeshTest(Case):
             assert 1 in s['status'], s['status']
             np.testing.assert_array_equal(points_of(out)[status == 1],
                                           points_of(mesh)[status == 1])
+            outside = int((status == 1).sum())
+            assert has(msg.warnings, '%d of the %d vertices' % (outside, len(status)),
+                       'outside the field'), msg.warnings
+            d = vtk_to_numpy(out.GetPointData().GetArray('SurfaceDistance'))
+            np.testing.assert_array_equal(np.isnan(d), status == 1)
             return s
         self.run_case(case)
 
@@ -686,11 +700,29 @@ class MeshTest(Case):
                 s = summary(out, msg, mesh)
                 assert s['status'] == {2: mesh.GetNumberOfPoints()}, (iso, method, s['status'])
                 np.testing.assert_array_equal(points_of(out), points_of(mesh))
+                # No gradient, no distance (issue 11, item 7: it was 0).
+                d = vtk_to_numpy(out.GetPointData().GetArray('SurfaceDistance'))
+                assert np.isnan(d).all(), (iso, method, d[:5])
             return s
         return case
 
     def test_constant_field(self):
         self.run_case(self.constant_field(0.0))
+
+    # Issue 11, item 7: (f - iso) / |grad f| at a round-off gradient (the flat region of a field
+    # of compact support) was reported as a distance of about 1e13 on stopped vertices.
+    def test_round_off_gradient_has_no_distance(self):
+        def case():
+            src = ball_source(func=lambda x, y, z, t: 0.25 + 1e-14 * x)
+            mesh = sphere_mesh()
+            tracker, msg = new_tracker(src, mesh)
+            out = run(tracker)
+            s = summary(out, msg, mesh)
+            assert s['status'] == {2: mesh.GetNumberOfPoints()}, s['status']
+            d = vtk_to_numpy(out.GetPointData().GetArray('SurfaceDistance'))
+            assert np.isnan(d).all(), d[:5]
+            return s
+        self.run_case(case)
 
     # Bug 4 of docs/ROBUSTNESS.md, fixed: on a field equal to the iso value everywhere, Newton
     # walked in a round-off direction out of the grid and every vertex got Status 1.

@@ -184,7 +184,10 @@ def check_output(out, mesh=None, empty_ok=False):
             a = data.GetAbstractArray(i)
             if isinstance(a, vtkDataArray) and a.GetNumberOfTuples() > 0:
                 v = vtk_to_numpy(a)
-                if v.dtype.kind == 'f' and not np.isfinite(v).all():
+                bad = ~np.isfinite(v) if v.dtype.kind == 'f' else np.zeros(v.shape, bool)
+                if kind == 'point' and a.GetName() == 'SurfaceDistance':
+                    bad &= ~np.isnan(v)  # NaN where it cannot be computed (never +-inf)
+                if bad.any():
                     raise CaseFailed('non-finite values in %s array %s' % (kind, a.GetName()))
     if mesh is not None:
         for src, dst, kind in ((mesh.GetPointData(), out.GetPointData(), 'point'),
