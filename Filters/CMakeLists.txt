@@ -6,6 +6,7 @@ add_library(SurfaceTrackingCore OBJECT
   Core/GridField.cxx
   Core/MeshTracker.cxx
   Core/MeshQuality.cxx
+  Core/Parallel.cxx
   Core/Projection.cxx
   Core/Remesh.cxx
   Core/RigidCompletion.cxx

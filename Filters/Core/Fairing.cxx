@@ -49,7 +49,7 @@ MeshRings BuildRings(
 
 void FairMesh(const GridField& field, double iso, const MeshRings& rings,
   const std::vector<double>& strength, int iterations, const ProjectionLimits& projection,
-  std::vector<Vec3>& X, const ParallelFor& parallelFor)
+  std::vector<Vec3>& X, const ParallelFor& parallelFor, const Distribution& distribution)
 {
   std::vector<Vec3> next(X.size());
   for (int it = 0; it < iterations; ++it)
@@ -62,7 +62,8 @@ void FairMesh(const GridField& field, double iso, const MeshRings& rings,
         next[i] = x;
         const int first = rings.offsets[i];
         const int last = rings.offsets[i + 1];
-        if (!(strength[i] > 0.0) || first == last || !field.Evaluate(x, 1, jet))
+        if (!distribution.Owns(i) || !(strength[i] > 0.0) || first == last ||
+          !field.Evaluate(x, 1, jet))
         {
           continue;
         }
@@ -103,6 +104,7 @@ void FairMesh(const GridField& field, double iso, const MeshRings& rings,
       }
     });
     std::swap(X, next);
+    distribution.Sync({ Entries(X) });
   }
 }
 }

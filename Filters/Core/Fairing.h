@@ -37,10 +37,13 @@ MeshRings BuildRings(
 /// Fair the points X (#V) on the level set f = iso by `iterations` passes. strength (#V, each in
 /// [0,1]) is the fraction of the way each vertex moves toward its spring equilibrium per pass;
 /// vertices with strength 0 do not move. Each pass ends with a projection within `projection`;
-/// vertices whose projection fails stay where they were.
+/// vertices whose projection fails stay where they were. Distributed (Partition.h): the owned
+/// vertices are faired, from ghosts synced by the caller before the first pass and here after
+/// each.
 void FairMesh(const GridField& field, double iso, const MeshRings& rings,
   const std::vector<double>& strength, int iterations, const ProjectionLimits& projection,
-  std::vector<Vec3>& X, const ParallelFor& parallelFor = SerialFor);
+  std::vector<Vec3>& X, const ParallelFor& parallelFor = SerialFor,
+  const Distribution& distribution = Distribution());
 }
 
 #endif

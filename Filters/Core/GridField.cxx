@@ -218,15 +218,30 @@ void Contract(const double* data, const std::array<int, 3>& dims, const PointSte
   }
 }
 
+// The stencil's first points relative to the field's window (false: not in it).
+bool Localize(const GridField& field, PointStencil& s)
+{
+  if (!field.Holds({ s.x.base, s.y.base, s.z.base }))
+  {
+    return false;
+  }
+  const auto& begin = field.WindowBegin();
+  s.x.base -= begin[0];
+  s.y.base -= begin[1];
+  s.z.base -= begin[2];
+  return true;
+}
+
 template <int MaxOrder>
 bool EvaluateOrder(const GridField& field, const Vec3& x, Jet& jet)
 {
   PointStencil s;
-  if (!MakePointStencil<MaxOrder>(x, field.Dimensions(), field.Origin(), field.Spacing(), s))
+  if (!MakePointStencil<MaxOrder>(x, field.Dimensions(), field.Origin(), field.Spacing(), s) ||
+    !Localize(field, s))
   {
     return false;
   }
-  Contract<MaxOrder>(field.Values().data(), field.Dimensions(), s, jet);
+  Contract<MaxOrder>(field.Values().data(), field.WindowDimensions(), s, jet);
   return true;
 }
 
@@ -243,12 +258,13 @@ bool EvaluatePairOrder(
   const GridField& f0, const GridField& f1, const Vec3& x, int order0, int order1, Jet& j0, Jet& j1)
 {
   PointStencil s;
-  if (!MakePointStencil<MaxOrder>(x, f0.Dimensions(), f0.Origin(), f0.Spacing(), s))
+  if (!MakePointStencil<MaxOrder>(x, f0.Dimensions(), f0.Origin(), f0.Spacing(), s) ||
+    !Localize(f0, s))
   {
     return false;
   }
-  ContractUpTo(order0, f0.Values().data(), f0.Dimensions(), s, j0);
-  ContractUpTo(order1, f1.Values().data(), f1.Dimensions(), s, j1);
+  ContractUpTo(order0, f0.Values().data(), f0.WindowDimensions(), s, j0);
+  ContractUpTo(order1, f1.Values().data(), f1.WindowDimensions(), s, j1);
   return true;
 }
 }
@@ -272,9 +288,17 @@ int ThirdIndex(int i, int j, int k)
 
 GridField::GridField(const std::array<int, 3>& dims, const Vec3& origin, const Vec3& spacing,
   std::vector<double> values)
+  : GridField(dims, origin, spacing, { 0, 0, 0 }, dims, std::move(values))
+{
+}
+
+GridField::GridField(const std::array<int, 3>& dims, const Vec3& origin, const Vec3& spacing,
+  const std::array<int, 3>& begin, const std::array<int, 3>& window, std::vector<double> values)
   : Dims(dims)
   , Org(origin)
   , Spc(spacing)
+  , Begin(begin)
+  , Window(window)
   , Data(std::move(values))
 {
   for (int a = 0; a < 3; ++a)
@@ -283,11 +307,31 @@ GridField::GridField(const std::array<int, 3>& dims, const Vec3& origin, const V
     {
       throw std::invalid_argument("GridField: each dimension needs >= 6 samples and spacing > 0");
     }
+    if (window[a] < StencilSize || begin[a] < 0 || begin[a] + window[a] > dims[a])
+    {
+      throw std::invalid_argument("GridField: the window needs >= 6 samples inside the grid");
+    }
   }
-  if (this->Data.size() != static_cast<size_t>(dims[0]) * dims[1] * dims[2])
+  if (this->Data.size() != static_cast<size_t>(window[0]) * window[1] * window[2])
   {
     throw std::invalid_argument("GridField: value count does not match the dimensions");
   }
+}
+
+bool GridField::Holds(const std::array<int, 3>& base) const
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (base[a] < this->Begin[a] || base[a] + StencilSize > this->Begin[a] + this->Window[a])
+    {
+      if (this->Misses)
+      {
+        ++*this->Misses;
+      }
+      return false;
+    }
+  }
+  return true;
 }
 
 bool GridField::Contains(const Vec3& x) const
@@ -334,7 +378,8 @@ bool GridField::EvaluatePair(const GridField& f0, const GridField& f1, const Vec
   }
   maxOrder0 = std::clamp(maxOrder0, 0, 3);
   maxOrder1 = std::clamp(maxOrder1, 0, 3);
-  const bool sameStencils = f0.Dims == f1.Dims && f0.Org == f1.Org && f0.Spc == f1.Spc;
+  const bool sameStencils = f0.Dims == f1.Dims && f0.Org == f1.Org && f0.Spc == f1.Spc &&
+    f0.Begin == f1.Begin && f0.Window == f1.Window;
   if (!sameStencils)
   {
     return f0.Evaluate(x, maxOrder0, j0) && f1.Evaluate(x, maxOrder1, j1);

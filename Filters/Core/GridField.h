@@ -16,6 +16,8 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <atomic>
+#include <memory>
 #include <vector>
 
 namespace surftrack
@@ -42,6 +44,10 @@ struct Jet
 constexpr int StencilSize = 6;
 
 /// A scalar field on a regular grid: x(i,j,k) = origin + (i,j,k) * spacing, i fastest in memory.
+/// It may hold the values of a window of the grid only (a piece with its ghost layers, in a
+/// distributed run): stencils are placed on the whole grid, as if all values were there, so a
+/// jet is bitwise the one the whole grid gives; a stencil that needs a point outside the window
+/// makes the evaluation fail (and is counted, see SetMissCounter).
 class GridField
 {
 public:
@@ -49,8 +55,23 @@ public:
   /// values: dims[0]*dims[1]*dims[2] samples, x fastest. Each dim must be >= StencilSize.
   GridField(const std::array<int, 3>& dims, const Vec3& origin, const Vec3& spacing,
     std::vector<double> values);
+  /// The window of the grid `dims` (origin, spacing: the whole grid's) that starts at point
+  /// `begin` and has `window` points per axis (each >= StencilSize, inside dims); values:
+  /// the window's samples, x fastest.
+  GridField(const std::array<int, 3>& dims, const Vec3& origin, const Vec3& spacing,
+    const std::array<int, 3>& begin, const std::array<int, 3>& window, std::vector<double> values);
 
+  /// The whole grid's points per axis.
   const std::array<int, 3>& Dimensions() const { return this->Dims; }
+  /// The window held: its first point and its points per axis (the whole grid by default).
+  const std::array<int, 3>& WindowBegin() const { return this->Begin; }
+  const std::array<int, 3>& WindowDimensions() const { return this->Window; }
+  /// Counts the evaluations a window could not serve (the stencil inside the grid, not inside the
+  /// window) into `counter`, shared by the copies of this field (null: not counted).
+  void SetMissCounter(std::shared_ptr<std::atomic<long long>> counter)
+  {
+    this->Misses = std::move(counter);
+  }
   const Vec3& Origin() const { return this->Org; }
   const Vec3& Spacing() const { return this->Spc; }
   const std::vector<double>& Values() const { return this->Data; }
@@ -73,11 +94,18 @@ public:
   static bool EvaluatePair(const GridField& f0, const GridField& f1, const Vec3& x, int maxOrder0,
     int maxOrder1, Jet& j0, Jet& j1);
 
+  /// True when the 6^3 stencil whose first point is `base` (whole-grid indices) is inside the
+  /// window; otherwise counts a miss.
+  bool Holds(const std::array<int, 3>& base) const;
+
 private:
   std::array<int, 3> Dims{ { 0, 0, 0 } };
   Vec3 Org = Vec3::Zero();
   Vec3 Spc = Vec3::Ones();
+  std::array<int, 3> Begin{ { 0, 0, 0 } };
+  std::array<int, 3> Window{ { 0, 0, 0 } };
   std::vector<double> Data;
+  std::shared_ptr<std::atomic<long long>> Misses;
 };
 }
 

@@ -61,36 +61,6 @@ ProjectionLimits StepLimits(const GridField& f, int iterations)
   return { iterations, std::min(1e-9, 1e-9 * f.MeanSpacing()), MaxProjectionStep(f) };
 }
 
-// Median radius of curvature over the tracked vertices where it is defined (inverse root mean
-// square of the principal curvatures, sqrt(2 H^2 - K)); without any, the grid's width.
-double MedianCurvatureRadius(const GridField& field, CurvatureFormula formula,
-  const std::vector<Vec3>& X, const std::vector<VertexStatus>& status)
-{
-  std::vector<double> radii;
-  radii.reserve(X.size());
-  Jet jet;
-  for (size_t i = 0; i < X.size(); ++i)
-  {
-    double K, H;
-    if (status[i] != VertexStatus::Tracked || !field.Evaluate(X[i], 2, jet))
-    {
-      continue;
-    }
-    Curvatures(jet.g, jet.H, formula, K, H);
-    const double kappa = std::sqrt(std::max(2.0 * H * H - K, 0.0));
-    if (kappa > 0.0 && std::isfinite(kappa))
-    {
-      radii.push_back(1.0 / kappa);
-    }
-  }
-  if (radii.empty())
-  {
-    return field.MeanSpacing() * field.Dimensions()[0];
-  }
-  std::nth_element(radii.begin(), radii.begin() + radii.size() / 2, radii.end());
-  return radii[radii.size() / 2];
-}
-
 // The field's sample at x between two frames: the jet interpolated at a in [0,1], time
 // derivatives from the frame difference. False when x is outside the grid.
 bool Sample(
@@ -118,6 +88,46 @@ bool Sample(
   return true;
 }
 
+// The entries of a vector, for Distribution::Sync.
+template <typename T>
+std::vector<VertexArray> Arrays(std::vector<T>& a)
+{
+  return { Entries(a) };
+}
+}
+
+double MedianCurvatureRadius(const GridField& field, CurvatureFormula formula,
+  const std::vector<Vec3>& X, const std::vector<VertexStatus>& status,
+  const Distribution& distribution)
+{
+  std::vector<double> radii;
+  radii.reserve(X.size());
+  Jet jet;
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    double K, H;
+    if (!distribution.Owns(i) || status[i] != VertexStatus::Tracked ||
+      !field.Evaluate(X[i], 2, jet))
+    {
+      continue;
+    }
+    Curvatures(jet.g, jet.H, formula, K, H);
+    const double kappa = std::sqrt(std::max(2.0 * H * H - K, 0.0));
+    if (kappa > 0.0 && std::isfinite(kappa))
+    {
+      radii.push_back(1.0 / kappa);
+    }
+  }
+  const long long count = distribution.Sum(static_cast<long long>(radii.size()));
+  if (count == 0)
+  {
+    return field.MeanSpacing() * field.Dimensions()[0];
+  }
+  return KthSmallest(radii, count / 2, distribution);
+}
+
+namespace
+{
 // Adds the wall-clock time since the last lap to one phase of the timings (none: does nothing).
 class PhaseClock
 {
@@ -152,6 +162,7 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
   const ParallelFor& parallelFor, const NeighbourSearch& search)
 {
   this->Opt = options;
+  this->Dist = Distribution();
   this->Search = search;
   this->X = std::move(points);
   this->Tris = std::move(triangles);
@@ -207,8 +218,39 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
       this->Stat[i] = VertexStatus::Tracked;
     }
   }
-  this->Length = MedianCurvatureRadius(field, options.velocity.formula, this->X, this->Stat);
+  this->Length =
+    MedianCurvatureRadius(field, options.velocity.formula, this->X, this->Stat, this->Dist);
   this->DeriveConnectivity();
+}
+
+void MeshTracker::ExportState(TrackerState& state)
+{
+  state.X = std::move(this->X);
+  state.V = std::move(this->V);
+  state.Res = std::move(this->Res);
+  state.Det = std::move(this->Det);
+  state.FairDisp = std::move(this->FairDisp);
+  state.Stat = std::move(this->Stat);
+  state.Ring = std::move(this->Ring);
+  state.Near = std::move(this->Near);
+  *this = MeshTracker();
+}
+
+void MeshTracker::ImportState(
+  TrackerState state, const TrackerOptions& options, double length, Distribution distribution)
+{
+  this->Opt = options;
+  this->Length = length;
+  this->Dist = std::move(distribution);
+  this->X = std::move(state.X);
+  this->V = std::move(state.V);
+  this->Res = std::move(state.Res);
+  this->Det = std::move(state.Det);
+  this->FairDisp = std::move(state.FairDisp);
+  this->Stat = std::move(state.Stat);
+  this->Ring = std::move(state.Ring);
+  this->Near = std::move(state.Near);
+  this->Tris.clear();
 }
 
 void MeshTracker::DeriveConnectivity()
@@ -231,13 +273,15 @@ void MeshTracker::Jets(const GridField& f0, const GridField& f1, double dt, doub
   parallelFor(P.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      if (this->Stat[i] == VertexStatus::OutsideGrid)
+      if (!this->Dist.Owns(i) || this->Stat[i] == VertexStatus::OutsideGrid)
       {
         continue;
       }
       if (!Sample(f0, f1, dt, a, P[i], samples[i]))
       {
-        this->Stat[i] = P[i].allFinite() ? VertexStatus::OutsideGrid : VertexStatus::Degenerate;
+        // Inside the grid only a window that does not reach P[i] fails (a distributed run).
+        this->Stat[i] = P[i].allFinite() && !f0.Contains(P[i]) ? VertexStatus::OutsideGrid
+                                                               : VertexStatus::Degenerate;
         continue;
       }
       sampled[i] = 1;
@@ -263,7 +307,8 @@ void MeshTracker::Velocities(const std::vector<Vec3>& P, const std::vector<Field
         }
       }
     });
-    CompleteVelocities(P, rows, this->Near, this->Opt.rigid, results, parallelFor);
+    this->Dist.Sync(Arrays(rows)); // the fits read the rows of ghost samples
+    CompleteVelocities(P, rows, this->Near, this->Opt.rigid, results, parallelFor, this->Dist);
     return;
   }
   results.assign(P.size(), VelocityResult());
@@ -294,7 +339,7 @@ void MeshTracker::SurfaceMeasures(const GridField& field, std::vector<double>& n
     Jet jet;
     for (std::size_t i = begin; i < end; ++i)
     {
-      if (!field.Evaluate(this->X[i], 1, jet))
+      if (!this->Dist.Owns(i) || !field.Evaluate(this->X[i], 1, jet))
       {
         continue;
       }
@@ -347,13 +392,15 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   parallelFor(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
-      if (this->Stat[i] != VertexStatus::Degenerate || !this->X[i].allFinite())
+      if (!this->Dist.Owns(i) || this->Stat[i] != VertexStatus::Degenerate ||
+        !this->X[i].allFinite())
       {
         continue;
       }
       offSurface[i] = onto(f0, this->X[i], normals[i]) ? 0 : 1;
     }
   });
+  this->Dist.Sync(Arrays(this->X)); // the rigid fits read the ghosts' positions
   clock.Lap(&StepTimings::projection);
 
   std::vector<FieldSample> samples;
@@ -366,6 +413,10 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   std::vector<Vec3> xh(this->X);
   for (size_t i = 0; i < n; ++i)
   {
+    if (!this->Dist.Owns(i))
+    {
+      continue;
+    }
     if (r0[i].valid && (offSurface[i] || wild(this->X[i], 0.5 * dt * r0[i].v)))
     {
       r0[i].valid = false;
@@ -379,6 +430,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
       this->Stat[i] = VertexStatus::Degenerate;
     }
   }
+  this->Dist.Sync(Arrays(xh));
   clock.Lap(&StepTimings::projection);
   this->Jets(f0, f1, dt, 0.5, xh, parallelFor, samples, sampled);
   clock.Lap(&StepTimings::derivatives);
@@ -394,7 +446,8 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
     for (std::size_t i = begin; i < end; ++i)
     {
       lost[i] = 1;
-      if (this->Stat[i] == VertexStatus::OutsideGrid || !this->X[i].allFinite())
+      if (!this->Dist.Owns(i) || this->Stat[i] == VertexStatus::OutsideGrid ||
+        !this->X[i].allFinite())
       {
         lost[i] = 2;
         continue;
@@ -418,6 +471,19 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
       this->Stat[i] = (rh[i].rank == 3) ? VertexStatus::Tracked : VertexStatus::Undetermined;
     }
   });
+  if (this->Dist.Distributed())
+  {
+    // The search from the neighbours reads the ghosts' positions and flags; a ghost still to be
+    // found is neither searched for here (its owner does) nor used, as in a serial run.
+    this->Dist.Sync({ Entries(this->X), Entries(lost) });
+    for (size_t i = 0; i < n; ++i)
+    {
+      if (!this->Dist.Owns(i) && lost[i] == 1)
+      {
+        lost[i] = 3;
+      }
+    }
+  }
   const std::vector<char> before = lost;
   RecoverFromNeighbours(
     f1, iso, this->Ring, this->Tris, Searching(f1, limits), this->X, lost, parallelFor);
@@ -430,6 +496,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
       this->Stat[i] = VertexStatus::Undetermined;
     }
   }
+  this->Dist.Sync(Arrays(this->X)); // the fairing reads the ghosts' positions
   clock.Lap(&StepTimings::projection);
 
   const FairingOptions& fairing = options.fairing;
@@ -449,10 +516,12 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   }
   const std::vector<Vec3> unfaired = this->X;
   const ProjectionLimits fairingLimits = StepLimits(f1, fairing.projectionIterations);
-  FairMesh(f1, iso, this->Ring, strength, fairing.iterations, fairingLimits, this->X, parallelFor);
+  FairMesh(f1, iso, this->Ring, strength, fairing.iterations, fairingLimits, this->X, parallelFor,
+    this->Dist);
   for (size_t i = 0; i < this->X.size(); ++i)
   {
-    this->FairDisp[i] = this->X[i].allFinite() ? (this->X[i] - unfaired[i]).norm() : 0.0;
+    this->FairDisp[i] =
+      this->Dist.Owns(i) && this->X[i].allFinite() ? (this->X[i] - unfaired[i]).norm() : 0.0;
   }
   clock.Lap(&StepTimings::fairing);
 }

@@ -48,6 +48,24 @@ struct StepTimings
   double Sum() const { return this->derivatives + this->solve + this->projection + this->fairing; }
 };
 
+/// The median radius of curvature (inverse root mean square of the principal curvatures,
+/// sqrt(2 H^2 - K)) of field at the tracked points X (status Tracked) owned here, over all
+/// processes of the distribution; without any, the grid's width.
+double MedianCurvatureRadius(const GridField& field, CurvatureFormula formula,
+  const std::vector<Vec3>& X, const std::vector<VertexStatus>& status,
+  const Distribution& distribution = Distribution());
+
+/// A tracker's per-vertex state and connectivity (#V each), moved out and in by a distributed
+/// run when vertices move between processes (Partition.h).
+struct TrackerState
+{
+  std::vector<Vec3> X, V;
+  std::vector<double> Res, Det, FairDisp;
+  std::vector<VertexStatus> Stat;
+  MeshRings Ring;
+  Neighbourhoods Near;
+};
+
 class MeshTracker
 {
 public:
@@ -87,6 +105,18 @@ public:
   ///@}
   /// The options given to Start().
   const TrackerOptions& Options() const { return this->Opt; }
+
+  ///@{
+  /// Distributed runs (Partition.h): the state moves out (the tracker is then empty) and in,
+  /// with the options and length scale of the run and this process's part of the distribution;
+  /// Step() then computes the owned vertices and syncs the ghosts between its phases.
+  void ExportState(TrackerState& state);
+  void ImportState(
+    TrackerState state, const TrackerOptions& options, double length, Distribution distribution);
+  const MeshRings& Rings() const { return this->Ring; }
+  const Neighbourhoods& FitNeighbourhoods() const { return this->Near; }
+  const Distribution& GetDistribution() const { return this->Dist; }
+  ///@}
   /// The row-scaling length (see Velocity.h), measured by Start().
   double LengthScale() const { return this->Length; }
 
@@ -107,6 +137,7 @@ private:
     std::vector<VelocityResult>& results) const;
 
   TrackerOptions Opt;
+  Distribution Dist; // the whole mesh here, unless a distributed run imported its part
   NeighbourSearch Search = ExhaustiveSearch;
   double Length = 1.0;
   // The mesh and what follows from it.

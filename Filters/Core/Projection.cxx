@@ -84,7 +84,8 @@ ProjectionResult ProjectOntoLevelSet(
   {
     if (!field.Evaluate(y, 1, jet))
     {
-      return ProjectionResult::OutsideGrid;
+      // Inside the grid, only a window that does not reach y fails (a distributed run).
+      return field.Contains(y) ? ProjectionResult::Degenerate : ProjectionResult::OutsideGrid;
     }
     const double gg = jet.g.squaredNorm();
     const double r = jet.f - iso;

@@ -125,13 +125,13 @@ Neighbourhoods MakeNeighbourhoods(
 
 void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>& rows,
   const Neighbourhoods& nb, double rigidDamping, std::vector<Vec3>& fitted,
-  std::vector<double>& trust, const ParallelFor& parallelFor)
+  std::vector<double>& trust, const ParallelFor& parallelFor, const Distribution& distribution)
 {
   using Mat6 = Eigen::Matrix<double, 6, 6>;
   using Vec6 = Eigen::Matrix<double, 6, 1>;
   fitted.assign(X.size(), Vec3::Zero());
   trust.assign(X.size(), 1.0);
-  if (nb.Empty())
+  if (distribution.Sum(static_cast<long long>(nb.samples.size())) == 0)
   {
     return;
   }
@@ -152,6 +152,10 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
     parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
       {
+        if (!distribution.Owns(i))
+        {
+          continue;
+        }
         // u(x_j) = c + (rho w) x y_j with y_j = (x_j - x_i)/rho, i.e. u = M_j theta,
         // M_j = [-[y_j]x, I], theta = (rho w, c).
         // Rotation is scaled by the neighbourhood's own extent rho (weighted RMS distance), so
@@ -243,17 +247,17 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
   std::vector<double> valid;
   for (size_t j = 0; j < X.size(); ++j)
   {
-    if (rows[j].valid && std::isfinite(residual[j]))
+    if (distribution.Owns(j) && rows[j].valid && std::isfinite(residual[j]))
     {
       valid.push_back(residual[j]);
     }
   }
-  if (valid.empty())
+  const long long count = distribution.Sum(static_cast<long long>(valid.size()));
+  if (count == 0)
   {
     return;
   }
-  std::nth_element(valid.begin(), valid.begin() + valid.size() / 2, valid.end());
-  const double scale = 2.0 * valid[valid.size() / 2];
+  const double scale = 2.0 * KthSmallest(valid, count / 2, distribution);
   if (!(scale > 0.0))
   {
     return;
@@ -263,6 +267,7 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
     const double z = residual[j] / scale;
     robust[j] = std::isfinite(z) ? 1.0 / (1.0 + z * z) : 0.0;
   }
+  distribution.Sync({ Entries(robust) }); // the second fit reads the ghosts' weights
   weigh(robust);
   fit();
   trust = robust;
@@ -270,18 +275,20 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
 
 void CompleteVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>& rows,
   const Neighbourhoods& neighbourhoods, const RigidCompletionOptions& options,
-  std::vector<VelocityResult>& results, const ParallelFor& parallelFor)
+  std::vector<VelocityResult>& results, const ParallelFor& parallelFor,
+  const Distribution& distribution)
 {
   std::vector<Vec3> fitted;
   std::vector<double> trust;
-  FitRigidVelocities(X, rows, neighbourhoods, options.rigidDamping, fitted, trust, parallelFor);
+  FitRigidVelocities(
+    X, rows, neighbourhoods, options.rigidDamping, fitted, trust, parallelFor, distribution);
   results.assign(X.size(), VelocityResult());
   parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
     Eigen::Matrix<double, 6, 3> A;
     Eigen::Matrix<double, 6, 1> b;
     for (std::size_t i = begin; i < end; ++i)
     {
-      if (!rows[i].valid)
+      if (!distribution.Owns(i) || !rows[i].valid)
       {
         continue;
       }

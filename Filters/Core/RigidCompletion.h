@@ -90,16 +90,21 @@ RowBlock CompletionRows(
 /// valid samples nearby get zero.
 /// trust (#V, in (0, 1]): the robustness weight each vertex's rows earned in the fit (1: they
 /// agree with the rigid motion fitted around them).
+/// Distributed (Partition.h): the owned vertices are fitted, from the rows and positions of every
+/// local vertex (ghosts synced by the caller); the robust scale is the median over all
+/// processes, and the robustness weights are synced before the second fit.
 void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>& rows,
   const Neighbourhoods& neighbourhoods, double rigidDamping, std::vector<Vec3>& fitted,
-  std::vector<double>& trust, const ParallelFor& parallelFor = SerialFor);
+  std::vector<double>& trust, const ParallelFor& parallelFor = SerialFor,
+  const Distribution& distribution = Distribution());
 
 /// Steps 1 and 2 above for every vertex: FitRigidVelocities, then each vertex's own rows solved
 /// by damped least squares toward its fitted rigid velocity (SolveDamped, damping
 /// completionThreshold / sqrt(trust)). Vertices with invalid rows get an invalid result (#V).
 void CompleteVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>& rows,
   const Neighbourhoods& neighbourhoods, const RigidCompletionOptions& options,
-  std::vector<VelocityResult>& results, const ParallelFor& parallelFor = SerialFor);
+  std::vector<VelocityResult>& results, const ParallelFor& parallelFor = SerialFor,
+  const Distribution& distribution = Distribution());
 }
 
 #endif
