@@ -7,6 +7,8 @@ add_library(SurfaceTrackingCore OBJECT
   Core/MeshTracker.cxx
   Core/MeshQuality.cxx
   Core/Parallel.cxx
+  Core/Partition.cxx
+  Core/PartitionTracker.cxx
   Core/Projection.cxx
   Core/Remesh.cxx
   Core/RigidCompletion.cxx

@@ -12,8 +12,8 @@
 #ifndef SurfaceTracking_Fairing_h
 #define SurfaceTracking_Fairing_h
 
-#include "Projection.h"
 #include "Parallel.h"
+#include "Projection.h"
 
 #include <array>
 #include <vector>

@@ -157,6 +157,78 @@ private:
 };
 }
 
+namespace
+{
+// The start's projection limits: as many capped steps as the grid is wide, plus the options'.
+SearchLimits StartLimits(const GridField& field, const TrackerOptions& options)
+{
+  const double maxStep = MaxProjectionStep(field);
+  const double tol = 1e-9 * field.MeanSpacing();
+  const auto& d = field.Dimensions();
+  const int iterations = std::max(d[0], std::max(d[1], d[2])) + options.projection.iterations;
+  SearchLimits limits = Searching(field, { options.projection.iterations, tol, maxStep });
+  limits.iterations = iterations;
+  return limits;
+}
+}
+
+std::vector<char> ProjectInitialPoints(const GridField& field, const TrackerOptions& options,
+  const std::vector<Vec3>& normals, std::vector<Vec3>& X, std::vector<VertexStatus>& status,
+  const ParallelFor& parallelFor, const Distribution& distribution)
+{
+  const double iso = options.iso;
+  const SearchLimits start = StartLimits(field, options);
+  SearchLimits searching = start;
+  searching.iterations = options.projection.iterations;
+  status.assign(X.size(), VertexStatus::Tracked);
+  std::vector<char> lost(X.size(), 0);
+  parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      if (!distribution.Owns(i))
+      {
+        lost[i] = 2;
+      }
+      else if (!X[i].allFinite())
+      {
+        status[i] = VertexStatus::Degenerate; // a non-finite input point stays as given
+        lost[i] = 2;
+      }
+      else if (!field.Contains(X[i]))
+      {
+        status[i] = VertexStatus::OutsideGrid;
+        lost[i] = 2;
+      }
+      else if (OntoSurface(field, iso, X[i], start.iterations, normals[i], searching))
+      {
+        status[i] = VertexStatus::Tracked;
+      }
+      else
+      {
+        status[i] = VertexStatus::Degenerate;
+        lost[i] = 1;
+      }
+    }
+  });
+  return lost;
+}
+
+void RecoverInitialPoints(const GridField& field, const TrackerOptions& options,
+  const MeshRings& rings, const std::vector<std::array<int, 3>>& triangles, std::vector<Vec3>& X,
+  std::vector<char>& lost, std::vector<VertexStatus>& status, const ParallelFor& parallelFor)
+{
+  SearchLimits searching = StartLimits(field, options);
+  searching.iterations = options.projection.iterations;
+  RecoverFromNeighbours(field, options.iso, rings, triangles, searching, X, lost, parallelFor);
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    if (lost[i] == 0)
+    {
+      status[i] = VertexStatus::Tracked;
+    }
+  }
+}
+
 void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
   std::vector<std::array<int, 3>> triangles, const TrackerOptions& options,
   const ParallelFor& parallelFor, const NeighbourSearch& search)
@@ -173,51 +245,12 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
   this->FairDisp.assign(n, 0.0);
   this->Stat.assign(n, VertexStatus::Tracked);
 
-  const double iso = options.iso;
-  const double maxStep = MaxProjectionStep(field);
-  const double tol = 1e-9 * field.MeanSpacing();
-  // A mesh far off the surface needs many capped steps: allow enough to cross the grid.
-  const auto& d = field.Dimensions();
-  const int iterations = std::max(d[0], std::max(d[1], d[2])) + options.projection.iterations;
   // Where Newton finds no surface, the searches of SurfaceRecovery.h: along the vertex's mesh
-  // normal, then from its neighbours on the surface (lost: 0 on the surface, 1 to be found,
-  // 2 stays as given).
-  const std::vector<Vec3> normals = MeshNormals(this->X, this->Tris);
-  const SearchLimits searching = Searching(field, { options.projection.iterations, tol, maxStep });
-  std::vector<char> lost(n, 0);
-  parallelFor(n, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i)
-    {
-      if (!this->X[i].allFinite())
-      {
-        this->Stat[i] = VertexStatus::Degenerate; // a non-finite input point stays as given
-        lost[i] = 2;
-      }
-      else if (!field.Contains(this->X[i]))
-      {
-        this->Stat[i] = VertexStatus::OutsideGrid;
-        lost[i] = 2;
-      }
-      else if (OntoSurface(field, iso, this->X[i], iterations, normals[i], searching))
-      {
-        this->Stat[i] = VertexStatus::Tracked;
-      }
-      else
-      {
-        this->Stat[i] = VertexStatus::Degenerate;
-        lost[i] = 1;
-      }
-    }
-  });
-  RecoverFromNeighbours(
-    field, iso, BuildRings(this->X, this->Tris), this->Tris, searching, this->X, lost, parallelFor);
-  for (size_t i = 0; i < n; ++i)
-  {
-    if (lost[i] == 0)
-    {
-      this->Stat[i] = VertexStatus::Tracked;
-    }
-  }
+  // normal, then from its neighbours on the surface.
+  std::vector<char> lost = ProjectInitialPoints(
+    field, options, MeshNormals(this->X, this->Tris), this->X, this->Stat, parallelFor);
+  RecoverInitialPoints(field, options, BuildRings(this->X, this->Tris), this->Tris, this->X, lost,
+    this->Stat, parallelFor);
   this->Length =
     MedianCurvatureRadius(field, options.velocity.formula, this->X, this->Stat, this->Dist);
   this->DeriveConnectivity();
@@ -236,8 +269,8 @@ void MeshTracker::ExportState(TrackerState& state)
   *this = MeshTracker();
 }
 
-void MeshTracker::ImportState(
-  TrackerState state, const TrackerOptions& options, double length, Distribution distribution)
+void MeshTracker::ImportState(TrackerState state, std::vector<std::array<int, 3>> triangles,
+  const TrackerOptions& options, double length, Distribution distribution)
 {
   this->Opt = options;
   this->Length = length;
@@ -250,7 +283,7 @@ void MeshTracker::ImportState(
   this->Stat = std::move(state.Stat);
   this->Ring = std::move(state.Ring);
   this->Near = std::move(state.Near);
-  this->Tris.clear();
+  this->Tris = std::move(triangles);
 }
 
 void MeshTracker::DeriveConnectivity()

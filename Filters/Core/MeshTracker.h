@@ -55,6 +55,23 @@ double MedianCurvatureRadius(const GridField& field, CurvatureFormula formula,
   const std::vector<Vec3>& X, const std::vector<VertexStatus>& status,
   const Distribution& distribution = Distribution());
 
+/// The start's projection of the owned points X onto field = options.iso: Newton (allowing as
+/// many capped steps as the grid is wide, plus the options' iterations), then the search along
+/// the vertex's mesh normal `normals[i]` (SurfaceRecovery.h). Sets each point's status: Tracked,
+/// OutsideGrid, or Degenerate (non-finite, or no surface found: the point stays as given).
+/// Returns the flags of RecoverFromNeighbours: 0 on the surface, 1 to be found, 2 stays (also
+/// every vertex not owned).
+std::vector<char> ProjectInitialPoints(const GridField& field, const TrackerOptions& options,
+  const std::vector<Vec3>& normals, std::vector<Vec3>& X, std::vector<VertexStatus>& status,
+  const ParallelFor& parallelFor = SerialFor, const Distribution& distribution = Distribution());
+
+/// The start's second search, from the neighbours (RecoverFromNeighbours with the start's
+/// limits): the vertices found become Tracked.
+void RecoverInitialPoints(const GridField& field, const TrackerOptions& options,
+  const MeshRings& rings, const std::vector<std::array<int, 3>>& triangles, std::vector<Vec3>& X,
+  std::vector<char>& lost, std::vector<VertexStatus>& status,
+  const ParallelFor& parallelFor = SerialFor);
+
 /// A tracker's per-vertex state and connectivity (#V each), moved out and in by a distributed
 /// run when vertices move between processes (Partition.h).
 struct TrackerState
@@ -111,8 +128,10 @@ public:
   /// with the options and length scale of the run and this process's part of the distribution;
   /// Step() then computes the owned vertices and syncs the ghosts between its phases.
   void ExportState(TrackerState& state);
-  void ImportState(
-    TrackerState state, const TrackerOptions& options, double length, Distribution distribution);
+  /// `triangles`: the local triangles (indices of the state's vertices) around the owned
+  /// vertices, for the mesh normals of the searches (SurfaceRecovery.h).
+  void ImportState(TrackerState state, std::vector<std::array<int, 3>> triangles,
+    const TrackerOptions& options, double length, Distribution distribution);
   const MeshRings& Rings() const { return this->Ring; }
   const Neighbourhoods& FitNeighbourhoods() const { return this->Near; }
   const Distribution& GetDistribution() const { return this->Dist; }

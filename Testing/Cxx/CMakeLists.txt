@@ -6,6 +6,13 @@ foreach (name IN ITEMS TestCoreDerivatives TestCoreCurvature TestCoreVelocity Te
   add_test(NAME Core.${name} COMMAND ${name})
 endforeach ()
 
+# The distributed core against the serial one, processes simulated by threads.
+find_package(Threads REQUIRED)
+add_executable(TestCorePartition TestCorePartition.cxx)
+target_link_libraries(TestCorePartition PRIVATE SurfaceTrackingCore Threads::Threads)
+add_test(NAME Core.TestCorePartition COMMAND TestCorePartition)
+set_tests_properties(Core.TestCorePartition PROPERTIES LABELS parallel)
+
 # The VTK module from C++, as a user links it.
 add_executable(TestSurfaceTrackerPipeline TestSurfaceTrackerPipeline.cxx)
 target_link_libraries(TestSurfaceTrackerPipeline PRIVATE SurfaceTracking::Filters VTK::CommonCore

@@ -1,0 +1,520 @@
+#include "PartitionTracker.h"
+
+#include "SurfaceRecovery.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+
+namespace surftrack
+{
+namespace
+{
+// The neighbourhood radius R of rigid completion (0 for the other methods).
+double FitRadius(const TrackerOptions& options, double length)
+{
+  return options.velocity.method == VelocityMethod::RigidCompletion
+    ? options.rigid.neighbourhoodRadius * length
+    : 0.0;
+}
+
+std::vector<GlobalId> OwnedIds(const PartitionedMesh& part)
+{
+  std::vector<GlobalId> ids;
+  for (size_t i = 0; i < part.Ids().size(); ++i)
+  {
+    if (part.Owned()[i])
+    {
+      ids.push_back(part.Ids()[i]);
+    }
+  }
+  return ids;
+}
+
+// Packs ids and positions for a neighbour; unpacks them.
+void PackPoints(
+  const std::vector<GlobalId>& ids, const std::vector<Vec3>& points, std::vector<char>& out)
+{
+  const long long n = static_cast<long long>(ids.size());
+  out.resize(sizeof(n) + n * (sizeof(GlobalId) + sizeof(Vec3)));
+  char* p = out.data();
+  std::memcpy(p, &n, sizeof(n));
+  p += sizeof(n);
+  std::memcpy(p, ids.data(), n * sizeof(GlobalId));
+  p += n * sizeof(GlobalId);
+  std::memcpy(p, points.data(), n * sizeof(Vec3));
+}
+
+void UnpackPoints(
+  const std::vector<char>& in, std::vector<GlobalId>& ids, std::vector<Vec3>& points)
+{
+  long long n = 0;
+  std::memcpy(&n, in.data(), sizeof(n));
+  const char* p = in.data() + sizeof(n);
+  const size_t first = ids.size();
+  ids.resize(first + n);
+  points.resize(first + n);
+  std::memcpy(ids.data() + first, p, n * sizeof(GlobalId));
+  p += n * sizeof(GlobalId);
+  std::memcpy(points.data() + first, p, n * sizeof(Vec3));
+}
+
+// The area-weighted normals of the given mesh (MeshNormals, its triangles in their order) at the
+// points `ids` (sorted; each in the mesh).
+std::vector<Vec3> InitialNormals(
+  const PartitionTracker::Mesh& mesh, const std::vector<GlobalId>& ids)
+{
+  std::vector<GlobalId> all(mesh.ids);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  auto index = [&](GlobalId id) {
+    const auto it = std::lower_bound(all.begin(), all.end(), id);
+    return it != all.end() && *it == id ? static_cast<int>(it - all.begin()) : -1;
+  };
+  std::vector<Vec3> X(all.size(), Vec3::Constant(NAN));
+  for (size_t k = 0; k < mesh.ids.size(); ++k)
+  {
+    Vec3& x = X[index(mesh.ids[k])];
+    if (!x.allFinite())
+    {
+      x = mesh.points[k];
+    }
+  }
+  std::vector<std::array<int, 3>> tris;
+  for (const GlobalTriangle& t : mesh.triangles)
+  {
+    const std::array<int, 3> local = { index(t.v[0]), index(t.v[1]), index(t.v[2]) };
+    if (std::find(local.begin(), local.end(), -1) == local.end())
+    {
+      tris.push_back(local);
+    }
+  }
+  const std::vector<Vec3> normals = MeshNormals(X, tris);
+  std::vector<Vec3> out;
+  out.reserve(ids.size());
+  for (GlobalId id : ids)
+  {
+    out.push_back(normals[index(id)]);
+  }
+  return out;
+}
+}
+
+PartitionTracker::PartitionTracker(Communicator& comm, Decomposition decomposition)
+  : P(new PartitionedMesh(comm, std::move(decomposition)))
+{
+}
+
+long long PartitionTracker::OwnedCount() const
+{
+  return std::count(this->P->Owned().begin(), this->P->Owned().end(), 1);
+}
+
+bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOptions& options,
+  int ghostCells, const ParallelFor& parallelFor, const NeighbourSearch& search)
+{
+  this->Opt = options;
+  this->Stuck = 0;
+  this->T = MeshTracker();
+  PartitionedMesh& part = *this->P;
+  Communicator& comm = part.Comm();
+  const int me = comm.Rank();
+  part.SetReach(ghostCells);
+
+  // The points in this box, each once (a non-finite point belongs to process 0).
+  std::vector<size_t> order(mesh.ids.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return mesh.ids[a] != mesh.ids[b] ? mesh.ids[a] < mesh.ids[b] : a < b;
+  });
+  std::vector<GlobalId> ids;
+  std::vector<Vec3> points;
+  for (size_t k : order)
+  {
+    const Vec3& x = mesh.points[k];
+    const bool mine = x.allFinite() ? part.Boxes().Owns(me, x) : me == 0;
+    if (mine && (ids.empty() || ids.back() != mesh.ids[k]))
+    {
+      ids.push_back(mesh.ids[k]);
+      points.push_back(x);
+    }
+  }
+  std::vector<GlobalTriangle> tris;
+  for (const GlobalTriangle& t : mesh.triangles)
+  {
+    if (std::any_of(t.v.begin(), t.v.end(),
+          [&](GlobalId id) { return std::binary_search(ids.begin(), ids.end(), id); }))
+    {
+      tris.push_back(t);
+    }
+  }
+  const std::vector<Vec3> normals = InitialNormals(mesh, ids);
+  mesh = Mesh();
+  part.SetOwned(ids, points, std::move(tris));
+
+  // Onto the surface, as the serial start: Newton, the search along the normal, then from the
+  // neighbours (which reads the ghosts: the rings and their flags); the vertices that left the
+  // box move.
+  TrackerState s;
+  s.X = std::move(points);
+  std::vector<char> lost = ProjectInitialPoints(field, options, normals, s.X, s.Stat, parallelFor);
+  const size_t n = s.X.size();
+  s.V.assign(n, Vec3::Zero());
+  s.Res.assign(n, 0.0);
+  s.Det.assign(n, 0.0);
+  s.FairDisp.assign(n, 0.0);
+  this->BuildRings(s);
+  std::vector<char> localLost(part.Ids().size(), 2);
+  for (size_t i = 0, o = 0; i < localLost.size(); ++i)
+  {
+    if (part.Owned()[i])
+    {
+      localLost[i] = lost[o++];
+    }
+  }
+  part.Sync({ Entries(localLost) });
+  for (size_t i = 0; i < localLost.size(); ++i)
+  {
+    if (!part.Owned()[i] && localLost[i] == 1)
+    {
+      localLost[i] = 3; // found by its owner, if at all; not used before (as in a serial run)
+    }
+  }
+  RecoverInitialPoints(
+    field, options, s.Ring, part.LocalTriangles(), s.X, localLost, s.Stat, parallelFor);
+  this->Stuck += part.Migrate(s);
+  if (comm.Sum(this->OwnedCount()) == 0)
+  {
+    return false;
+  }
+  this->Length =
+    MedianCurvatureRadius(field, options.velocity.formula, s.X, s.Stat, part.MakeDistribution());
+
+  // Neighbours: within the ghost layer, the fit radius and a margin for stretched edges.
+  const double radius = FitRadius(options, this->Length);
+  const double cell = part.Boxes().spacing.minCoeff();
+  part.SetReach(ghostCells + 2 + static_cast<int>(std::ceil(radius / cell)));
+  this->BuildRings(s);
+  if (radius > 0.0)
+  {
+    this->BuildNeighbourhoods(s, search);
+  }
+  if (!part.RebuildGhosts(s))
+  {
+    ++this->Stuck;
+  }
+  part.Sync({ Entries(s.X), Entries(s.Stat) });
+  this->T.ImportState(
+    std::move(s), part.LocalTriangles(), options, this->Length, part.MakeDistribution());
+  return true;
+}
+
+void PartitionTracker::BuildRings(TrackerState& state)
+{
+  // The directed edges from each owned vertex, as BuildRings (Fairing.h) finds them.
+  PartitionedMesh& part = *this->P;
+  const std::vector<GlobalId> owned = OwnedIds(part);
+  auto isOwned = [&](GlobalId id) { return std::binary_search(owned.begin(), owned.end(), id); };
+  std::vector<std::pair<GlobalId, GlobalId>> directed;
+  for (const GlobalTriangle& t : part.Triangles())
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      const GlobalId a = t.v[e], b = t.v[(e + 1) % 3];
+      if (a == b)
+      {
+        continue;
+      }
+      if (isOwned(a))
+      {
+        directed.emplace_back(a, b);
+      }
+      if (isOwned(b))
+      {
+        directed.emplace_back(b, a);
+      }
+    }
+  }
+  std::sort(directed.begin(), directed.end());
+  directed.erase(std::unique(directed.begin(), directed.end()), directed.end());
+  PartitionedMesh::Connectivity topo;
+  topo.ringOffsets.assign(1, 0);
+  size_t e = 0;
+  for (GlobalId id : owned)
+  {
+    for (; e < directed.size() && directed[e].first == id; ++e)
+    {
+      topo.ringIds.push_back(directed[e].second);
+    }
+    topo.ringOffsets.push_back(static_cast<int>(topo.ringIds.size()));
+  }
+  topo.nearOffsets.assign(owned.size() + 1, 0);
+  topo.restLengths.assign(topo.ringIds.size(), 0.0);
+  part.SetConnectivity(topo);
+  if (!part.RebuildGhosts(state))
+  {
+    ++this->Stuck;
+  }
+  part.Sync({ Entries(state.X) });
+  // Rest lengths: the projected edge lengths, as the serial start measures them.
+  for (size_t o = 0; o < owned.size(); ++o)
+  {
+    const Vec3& a = state.X[part.Local(owned[o])];
+    for (int k = topo.ringOffsets[o]; k < topo.ringOffsets[o + 1]; ++k)
+    {
+      topo.restLengths[k] = (a - state.X[part.Local(topo.ringIds[k])]).norm();
+    }
+  }
+  part.SetConnectivity(std::move(topo));
+}
+
+void PartitionTracker::BuildNeighbourhoods(TrackerState& state, const NeighbourSearch& search)
+{
+  PartitionedMesh& part = *this->P;
+  Communicator& comm = part.Comm();
+  const Decomposition& boxes = part.Boxes();
+  const std::vector<int>& neighbours = part.NeighbourRanks();
+  const double radius = FitRadius(this->Opt, this->Length);
+  const double reach = radius * (1.0 + 1e-6) + 1e-9 * boxes.spacing.mean();
+
+  // Every finite point within R of this box: the owned ones, and those the neighbours send.
+  std::vector<GlobalId> ids;
+  std::vector<Vec3> points;
+  for (size_t i = 0; i < part.Ids().size(); ++i)
+  {
+    if (part.Owned()[i] && state.X[i].allFinite())
+    {
+      ids.push_back(part.Ids()[i]);
+      points.push_back(state.X[i]);
+    }
+  }
+  const size_t ownedCount = ids.size();
+  std::vector<std::vector<int>> sent(neighbours.size()); // indices into ids
+  std::vector<std::vector<char>> send(neighbours.size()), recv;
+  for (size_t k = 0; k < neighbours.size(); ++k)
+  {
+    std::vector<GlobalId> kids;
+    std::vector<Vec3> kpoints;
+    for (size_t i = 0; i < ownedCount; ++i)
+    {
+      if (boxes.Distance(neighbours[k], points[i]) <= reach)
+      {
+        sent[k].push_back(static_cast<int>(i));
+        kids.push_back(ids[i]);
+        kpoints.push_back(points[i]);
+      }
+    }
+    PackPoints(kids, kpoints, send[k]);
+  }
+  comm.Exchange(neighbours, send, recv);
+  std::vector<std::pair<size_t, size_t>> received(neighbours.size()); // [first, last) in ids
+  for (size_t k = 0; k < neighbours.size(); ++k)
+  {
+    received[k].first = ids.size();
+    UnpackPoints(recv[k], ids, points);
+    received[k].second = ids.size();
+  }
+
+  // The greedy choice of fit samples in id order (MaterialNeighbourhoods): a point becomes a
+  // sample unless an earlier sample lies within R/4. Each process decides its own points as far
+  // as the earlier points near them are decided, then tells its neighbours, until all are.
+  std::vector<int> byId(ids.size());
+  std::iota(byId.begin(), byId.end(), 0);
+  std::sort(byId.begin(), byId.end(), [&](int a, int b) { return ids[a] < ids[b]; });
+  const PointQuery nearPoints = search(points);
+  std::vector<std::vector<int>> earlier(ownedCount);
+  std::vector<int> found;
+  for (size_t i = 0; i < ownedCount; ++i)
+  {
+    nearPoints(points[i], 0.25 * radius, found);
+    for (int j : found)
+    {
+      if (ids[j] < ids[i])
+      {
+        earlier[i].push_back(j);
+      }
+    }
+  }
+  enum : char
+  {
+    Undecided = 0,
+    Sample = 1,
+    NotSample = 2
+  };
+  std::vector<char> decision(ids.size(), Undecided);
+  for (;;)
+  {
+    long long undecided = 0;
+    for (int i : byId)
+    {
+      if (static_cast<size_t>(i) >= ownedCount || decision[i] != Undecided)
+      {
+        continue;
+      }
+      bool covered = false, waiting = false;
+      for (int j : earlier[i])
+      {
+        covered = covered || decision[j] == Sample;
+        waiting = waiting || decision[j] == Undecided;
+      }
+      decision[i] = covered ? NotSample : (waiting ? Undecided : Sample);
+      undecided += decision[i] == Undecided ? 1 : 0;
+    }
+    for (size_t k = 0; k < neighbours.size(); ++k)
+    {
+      send[k].resize(sent[k].size());
+      for (size_t m = 0; m < sent[k].size(); ++m)
+      {
+        send[k][m] = decision[sent[k][m]];
+      }
+    }
+    comm.Exchange(neighbours, send, recv);
+    for (size_t k = 0; k < neighbours.size(); ++k)
+    {
+      for (size_t m = 0; m < recv[k].size(); ++m)
+      {
+        decision[received[k].first + m] = recv[k][m];
+      }
+    }
+    if (comm.Sum(undecided) == 0)
+    {
+      break;
+    }
+  }
+
+  // Each owned point's samples within R, in id order, weighted as MakeNeighbourhoods does.
+  std::vector<int> sampleIndex;
+  std::vector<Vec3> samplePoints;
+  for (size_t j = 0; j < ids.size(); ++j)
+  {
+    if (decision[j] == Sample)
+    {
+      sampleIndex.push_back(static_cast<int>(j));
+      samplePoints.push_back(points[j]);
+    }
+  }
+  PartitionedMesh::Connectivity topo = part.GetConnectivity();
+  topo.radius = radius;
+  topo.nearOffsets.assign(1, 0);
+  topo.nearIds.clear();
+  topo.nearWeights.clear();
+  const PointQuery nearSamples = samplePoints.empty() ? PointQuery() : search(samplePoints);
+  std::vector<std::pair<GlobalId, int>> candidates;
+  size_t next = 0; // the owned finite points, in id order as the owned vertices
+  for (size_t i = 0; i < part.Ids().size(); ++i)
+  {
+    if (!part.Owned()[i])
+    {
+      continue;
+    }
+    if (next < ownedCount && ids[next] == part.Ids()[i] && nearSamples)
+    {
+      nearSamples(points[next], radius, found);
+      candidates.clear();
+      for (int s : found)
+      {
+        candidates.emplace_back(ids[sampleIndex[s]], sampleIndex[s]);
+      }
+      std::sort(candidates.begin(), candidates.end());
+      for (const auto& [id, j] : candidates)
+      {
+        const double q = (points[j] - points[next]).squaredNorm() / (radius * radius);
+        if (q < 1.0)
+        {
+          topo.nearIds.push_back(id);
+          topo.nearWeights.push_back((1.0 - q) * (1.0 - q));
+        }
+      }
+    }
+    if (next < ownedCount && ids[next] == part.Ids()[i])
+    {
+      ++next;
+    }
+    topo.nearOffsets.push_back(static_cast<int>(topo.nearIds.size()));
+  }
+  part.SetConnectivity(std::move(topo));
+}
+
+void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
+  const ParallelFor& parallelFor, StepTimings* timings)
+{
+  this->T.Step(f0, f1, dt, parallelFor, timings);
+  TrackerState s;
+  this->T.ExportState(s);
+  this->Stuck += this->P->Migrate(s);
+  this->T.ImportState(
+    std::move(s), this->P->LocalTriangles(), this->Opt, this->Length, this->P->MakeDistribution());
+}
+
+PartitionTracker::Output PartitionTracker::MakeOutput(
+  const GridField& field, const ParallelFor& parallelFor)
+{
+  PartitionedMesh& part = *this->P;
+  Output all;
+  all.ids = part.Ids();
+  all.owned = part.Owned();
+  all.points = this->T.Points();
+  all.input = part.InputPoints();
+  all.velocity = this->T.Velocity();
+  all.residual = this->T.Residual();
+  all.determinacy = this->T.Determinacy();
+  all.fairing = this->T.FairingDisplacement();
+  all.status = this->T.Status();
+  this->T.SurfaceMeasures(field, all.normalSpeed, all.surfaceDistance, parallelFor);
+  part.Sync({ Entries(all.points), Entries(all.input), Entries(all.velocity), Entries(all.residual),
+    Entries(all.determinacy), Entries(all.fairing), Entries(all.status), Entries(all.normalSpeed),
+    Entries(all.surfaceDistance) });
+
+  // The triangles this process outputs, and the vertices they and it own.
+  const size_t n = all.ids.size();
+  std::vector<char> keep(all.owned.begin(), all.owned.end());
+  std::vector<std::array<int, 3>> tris;
+  for (const GlobalTriangle& t : part.Triangles())
+  {
+    const int lowest = part.Local(*std::min_element(t.v.begin(), t.v.end()));
+    if (lowest < 0 || !all.owned[lowest])
+    {
+      continue;
+    }
+    const std::array<int, 3> local = { part.Local(t.v[0]), part.Local(t.v[1]), part.Local(t.v[2]) };
+    if (std::find(local.begin(), local.end(), -1) != local.end())
+    {
+      continue; // a corner no neighbour held (counted in Stranded())
+    }
+    for (int c : local)
+    {
+      keep[c] = 1;
+    }
+    tris.push_back(local);
+    all.cells.push_back(t.cell);
+  }
+  std::vector<int> index(n, -1);
+  Output out;
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (!keep[i])
+    {
+      continue;
+    }
+    index[i] = static_cast<int>(out.ids.size());
+    out.ids.push_back(all.ids[i]);
+    out.owned.push_back(all.owned[i]);
+    out.points.push_back(all.points[i]);
+    out.input.push_back(all.input[i]);
+    out.velocity.push_back(all.velocity[i]);
+    out.residual.push_back(all.residual[i]);
+    out.determinacy.push_back(all.determinacy[i]);
+    out.fairing.push_back(all.fairing[i]);
+    out.normalSpeed.push_back(all.normalSpeed[i]);
+    out.surfaceDistance.push_back(all.surfaceDistance[i]);
+    out.status.push_back(all.status[i]);
+  }
+  for (const auto& t : tris)
+  {
+    out.triangles.push_back({ index[t[0]], index[t[1]], index[t[2]] });
+  }
+  out.cells = std::move(all.cells);
+  return out;
+}
+}
