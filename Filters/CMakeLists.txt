@@ -5,6 +5,7 @@ add_library(SurfaceTrackingCore OBJECT
   Core/Fairing.cxx
   Core/GridField.cxx
   Core/MeshTracker.cxx
+  Core/MeshTrackerChanges.cxx
   Core/MeshQuality.cxx
   Core/Parallel.cxx
   Core/Partition.cxx
@@ -12,7 +13,10 @@ add_library(SurfaceTrackingCore OBJECT
   Core/Projection.cxx
   Core/Remesh.cxx
   Core/RigidCompletion.cxx
+  Core/Seams.cxx
   Core/SurfaceRecovery.cxx
+  Core/Topology.cxx
+  Core/TopologyRegions.cxx
   Core/Velocity.cxx)
 set_target_properties(SurfaceTrackingCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(SurfaceTrackingCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
@@ -22,13 +26,18 @@ vtk_module_add_module(SurfaceTracking::Filters
   CLASSES
     vtkMetaballField
     vtkPaperSceneSource
+    vtkSurfaceMeshMeasures
     vtkSurfaceTracker
   SOURCES
     SurfaceTrackerAdapter.cxx
     SurfaceTrackerInput.cxx
+    SurfaceTrackerOutput.cxx
+    SurfaceTrackerRemeshing.cxx
   PRIVATE_HEADERS
     SurfaceTrackerAdapter.h
-    SurfaceTrackerInput.h)
+    SurfaceTrackerInput.h
+    SurfaceTrackerOutput.h
+    SurfaceTrackerRemeshing.h)
 vtk_module_sources(SurfaceTracking::Filters PRIVATE $<TARGET_OBJECTS:SurfaceTrackingCore>)
 vtk_module_include(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")
 vtk_module_link(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:Eigen3::Eigen>"

@@ -31,6 +31,9 @@ TrackerOptions MakeOptions(vtkSurfaceTracker* f)
   // One property for both: every Newton projection of the step and of the fairing.
   o.fairing.projectionIterations = f->GetProjectionIterations();
   o.projection.iterations = f->GetProjectionIterations();
+  o.remeshing.enabled = f->GetRemeshing();
+  o.remeshing.targetEdgeLength = f->GetTargetEdgeLength();
+  o.remeshing.topologyChange = f->GetTopologyChange();
   return o;
 }
 

@@ -47,38 +47,6 @@ struct CopyToDouble
 
 // The triangles of a polydata (3-point cells; those with point ids out of range are counted
 // in dropped); false when there are none.
-bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
-  std::vector<std::array<int, 3>>& triangles, vtkIdType& dropped)
-{
-  const vtkIdType np = mesh->GetNumberOfPoints();
-  points.resize(np);
-  for (vtkIdType i = 0; i < np; ++i)
-  {
-    double p[3];
-    mesh->GetPoint(i, p);
-    points[i] = Vec3(p[0], p[1], p[2]);
-  }
-  triangles.clear();
-  vtkCellArray* polys = mesh->GetPolys();
-  vtkIdType npts;
-  const vtkIdType* ids;
-  dropped = 0;
-  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
-  {
-    if (npts != 3)
-    {
-      continue;
-    }
-    if (std::any_of(ids, ids + 3, [&](vtkIdType id) { return id < 0 || id >= np; }))
-    {
-      ++dropped;
-      continue;
-    }
-    triangles.push_back(
-      { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
-  }
-  return !triangles.empty();
-}
 
 // The mesh without the triangles that use non-finite points, and without unused points.
 vtkSmartPointer<vtkPolyData> WithoutNonFinitePoints(vtkPolyData* mesh)
@@ -169,6 +137,39 @@ vtkSmartPointer<vtkPolyData> Contour(
   }
   return mesh;
 }
+}
+
+bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
+  std::vector<std::array<int, 3>>& triangles, vtkIdType& dropped)
+{
+  const vtkIdType np = mesh->GetNumberOfPoints();
+  points.resize(np);
+  for (vtkIdType i = 0; i < np; ++i)
+  {
+    double p[3];
+    mesh->GetPoint(i, p);
+    points[i] = Vec3(p[0], p[1], p[2]);
+  }
+  triangles.clear();
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  dropped = 0;
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    if (npts != 3)
+    {
+      continue;
+    }
+    if (std::any_of(ids, ids + 3, [&](vtkIdType id) { return id < 0 || id >= np; }))
+    {
+      ++dropped;
+      continue;
+    }
+    triangles.push_back(
+      { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+  }
+  return !triangles.empty();
 }
 
 GridField FrameField(

@@ -43,6 +43,11 @@ SURFACETRACKINGFILTERS_EXPORT std::string MissingArray(vtkImageData* image, cons
 SURFACETRACKINGFILTERS_EXPORT std::string OutsideGridWarning(
   vtkImageData* image, std::size_t outside, std::size_t total);
 
+/// The points of `mesh` and its triangles (polygons of 3 points; other cells skipped, triangles
+/// with point ids out of range counted in `dropped`); false when it has no triangle.
+bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
+  std::vector<std::array<int, 3>>& triangles, vtkIdType& dropped);
+
 /// The mesh the tracker starts from.
 struct InitialMesh
 {

@@ -11,14 +11,14 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkUnsignedCharArray.h"
 
 #include "MeshTracker.h"
 #include "SurfaceTrackerAdapter.h"
 #include "SurfaceTrackerInput.h"
+#include "SurfaceTrackerOutput.h"
+#include "SurfaceTrackerRemeshing.h"
 
 #include <algorithm>
 #include <cmath>
@@ -138,6 +138,9 @@ struct vtkSurfaceTracker::Internals
   int NumberOfPieces = 1;
   int WarnedPieces = 1; // the number of pieces the gathering was last reported for
   bool EmptyPiece() const { return this->NumberOfPieces > 1 && this->Piece != 0; }
+  // Remeshing: how the input's arrays ride in the core, and what changed at each tracked frame.
+  surftrack::adapter::CarriedArrays Carried;
+  std::vector<surftrack::MeshChanges> Changes;
 
   double TimeOf(int index) const { return this->TimeSteps.empty() ? 0.0 : this->TimeSteps[index]; }
   int LastIndex() const { return std::max(0, static_cast<int>(this->TimeSteps.size()) - 1); }
@@ -164,6 +167,9 @@ vtkSurfaceTracker::vtkSurfaceTracker()
   this->FairingStiffness = defaults.fairing.stiffness;
   this->AdaptiveStiffness = defaults.fairing.adaptiveStiffness;
   this->ProjectionIterations = defaults.projection.iterations; // also the fairing's
+  this->Remeshing = defaults.remeshing.enabled;
+  this->TargetEdgeLength = defaults.remeshing.targetEdgeLength;
+  this->TopologyChange = defaults.remeshing.topologyChange;
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
@@ -343,61 +349,6 @@ int vtkSurfaceTracker::RequestUpdateExtent(
 //------------------------------------------------------------------------------
 namespace
 {
-// Adds a double point array of n tuples.
-vtkDoubleArray* AddArray(vtkPointData* pd, const char* name, int components, vtkIdType n)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  a->SetNumberOfTuples(n);
-  pd->AddArray(a);
-  return a;
-}
-
-// The tracker's point arrays, n tuples each.
-struct TrackerArrays
-{
-  vtkDoubleArray* Velocity;
-  vtkDoubleArray* NormalSpeed;
-  vtkDoubleArray* Residual;
-  vtkDoubleArray* Determinacy;
-  vtkDoubleArray* SurfaceDistance;
-  vtkDoubleArray* FairingDisplacement;
-  vtkDoubleArray* Displacement;
-  vtkUnsignedCharArray* Status;
-};
-
-TrackerArrays AddTrackerArrays(vtkPointData* pd, vtkIdType n)
-{
-  TrackerArrays a;
-  a.Velocity = AddArray(pd, "Velocity", 3, n);
-  a.NormalSpeed = AddArray(pd, "NormalSpeed", 1, n);
-  a.Residual = AddArray(pd, "Residual", 1, n);
-  a.Determinacy = AddArray(pd, "Determinacy", 1, n);
-  a.SurfaceDistance = AddArray(pd, "SurfaceDistance", 1, n);
-  a.FairingDisplacement = AddArray(pd, "FairingDisplacement", 1, n);
-  a.Displacement = AddArray(pd, "Displacement", 3, n);
-  vtkNew<vtkUnsignedCharArray> status;
-  status->SetName("Status");
-  status->SetNumberOfTuples(n);
-  pd->AddArray(status);
-  a.Status = status;
-  return a;
-}
-
-// An empty output that still has every array a user filters on: the surface input's point and
-// cell arrays and the tracker's own, with no tuples.
-void EmptyOutput(vtkPolyData* output, vtkPolyData* surface)
-{
-  output->Initialize();
-  if (surface)
-  {
-    output->GetPointData()->CopyAllocate(surface->GetPointData(), 0);
-    output->GetCellData()->CopyAllocate(surface->GetCellData(), 0);
-  }
-  AddTrackerArrays(output->GetPointData(), 0);
-}
-
 // The output's time: the requested one.
 void SetDataTime(vtkPolyData* output, vtkInformation* outInfo)
 {
@@ -435,7 +386,7 @@ int vtkSurfaceTracker::RequestData(
   if (in.EmptyPiece())
   {
     // Piece 0 tracks the whole mesh (the warning is its); this piece is empty, with its arrays.
-    EmptyOutput(output, surface);
+    surftrack::adapter::EmptyOutput(output, surface);
     finish();
     SetDataTime(output, outputVector->GetInformationObject(0));
     return 1;
@@ -480,7 +431,7 @@ int vtkSurfaceTracker::RequestData(
     if (!this->StartTracking(image, scalars, surface))
     {
       finish();
-      EmptyOutput(output, surface);
+      surftrack::adapter::EmptyOutput(output, surface);
       return 1;
     }
   }
@@ -545,8 +496,22 @@ bool vtkSurfaceTracker::StartTracking(
                          "as given (Status DEGENERATE)");
     }
   }
-  in.Tracker.Start(in.Next, std::move(initial.points), std::move(initial.triangles),
-    surftrack::adapter::MakeOptions(this), SMPFor, surftrack::adapter::LocatorSearch);
+  const surftrack::TrackerOptions options = surftrack::adapter::MakeOptions(this);
+  surftrack::MeshAttributes attributes;
+  if (options.remeshing.enabled || options.remeshing.topologyChange)
+  {
+    attributes = surftrack::adapter::CarryArrays(initial.mesh, initial.points, in.Carried);
+    for (const std::string& name : in.Carried.dropped)
+    {
+      vtkWarningMacro(<< "the array '" << name << "' of the initial mesh is not numeric: it is "
+                      << "not carried to the output once the mesh is remeshed or its topology "
+                      << "changes");
+    }
+  }
+  in.Tracker.Start(in.Next, std::move(initial.points), std::move(initial.triangles), options,
+    SMPFor, surftrack::adapter::LocatorSearch, std::move(attributes),
+    surftrack::adapter::ContourRegion);
+  in.Changes.assign(1, in.Tracker.Changes());
   const auto& status = in.Tracker.Status();
   const auto outside =
     std::count(status.begin(), status.end(), surftrack::VertexStatus::OutsideGrid);
@@ -590,6 +555,7 @@ void vtkSurfaceTracker::AdvanceTracking()
     return;
   }
   in.Tracker.Step(in.Frame, in.Next, dt, SMPFor);
+  in.Changes.push_back(in.Tracker.Changes());
   in.Frame = std::move(in.Next);
   this->CachedIndex = in.RequestedIndex;
   in.TrackedTime = in.TimeOf(this->CachedIndex);
@@ -602,41 +568,34 @@ void vtkSurfaceTracker::FillOutput(vtkPolyData* output, vtkInformation* outInfo)
   Internals& in = *this->Internal;
   const surftrack::MeshTracker& tracker = in.Tracker;
   const auto& X = tracker.Points();
-  const vtkIdType n = static_cast<vtkIdType>(X.size());
-  output->CopyStructure(in.Structure);
-  output->GetPointData()->PassData(in.Structure->GetPointData());
-  output->GetCellData()->PassData(in.Structure->GetCellData());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(n);
-  for (vtkIdType i = 0; i < n; ++i)
+  // Once the mesh changed (remeshing, topology change): the core's mesh and arrays; until then
+  // the initial ones, at the tracked positions.
+  const bool remeshed = tracker.MeshHasChanged();
+  std::vector<Vec3> remeshedInput;
+  if (remeshed)
   {
-    points->SetPoint(i, X[i].data());
+    surftrack::adapter::RemeshedOutput(tracker, in.Carried, output, remeshedInput);
   }
-  output->SetPoints(points);
+  else
+  {
+    output->CopyStructure(in.Structure);
+    output->GetPointData()->PassData(in.Structure->GetPointData());
+    output->GetCellData()->PassData(in.Structure->GetCellData());
+    output->SetPoints(surftrack::adapter::MakePoints(X));
+  }
+  const std::vector<Vec3>& inputPoints = remeshed ? remeshedInput : in.InputPoints;
 
-  const TrackerArrays arrays = AddTrackerArrays(output->GetPointData(), n);
-  std::vector<double> normalSpeed, surfaceDistance;
-  tracker.SurfaceMeasures(in.Frame, normalSpeed, surfaceDistance, SMPFor);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      const Vec3 d = X[i].allFinite() ? Vec3(X[i] - in.InputPoints[i]) : Vec3::Zero();
-      arrays.Velocity->SetTypedTuple(i, tracker.Velocity()[i].data());
-      arrays.Displacement->SetTypedTuple(i, d.data());
-      arrays.NormalSpeed->SetValue(i, normalSpeed[i]);
-      arrays.SurfaceDistance->SetValue(i, surfaceDistance[i]);
-      arrays.Residual->SetValue(i, tracker.Residual()[i]);
-      arrays.Determinacy->SetValue(i, tracker.Determinacy()[i]);
-      arrays.FairingDisplacement->SetValue(i, tracker.FairingDisplacement()[i]);
-      arrays.Status->SetValue(i, static_cast<unsigned char>(tracker.Status()[i]));
-    }
-  });
+  surftrack::adapter::AddTrackerArrays(output, tracker, in.Frame, inputPoints);
 
   vtkNew<vtkDoubleArray> tracked;
   tracked->SetName("TrackedTime");
   tracked->InsertNextValue(in.TrackedTime);
   output->GetFieldData()->AddArray(tracked);
+  const surftrack::RemeshingOptions& changing = tracker.Options().remeshing;
+  if (changing.enabled || changing.topologyChange)
+  {
+    surftrack::adapter::AddChangeArrays(tracker, in.Changes, output);
+  }
   SetDataTime(output, outInfo);
 }
 
@@ -691,5 +650,8 @@ void vtkSurfaceTracker::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NeighbourhoodRadius: " << this->NeighbourhoodRadius << "\n";
   os << indent << "CompletionThreshold: " << this->CompletionThreshold << "\n";
   os << indent << "RigidDamping: " << this->RigidDamping << "\n";
+  os << indent << "Remeshing: " << this->Remeshing << "\n";
+  os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
+  os << indent << "TopologyChange: " << this->TopologyChange << "\n";
   os << indent << "CachedTimeIndex: " << this->CachedIndex << "\n";
 }

@@ -10,7 +10,9 @@
  * field alone (no velocity field is needed), advects the mesh from frame to frame, fairs it, and
  * outputs the mesh at the requested time with the same points (ids and order) and cells, so that
  * every point and cell array of the input mesh (colours, texture coordinates, labels) rides along
- * with the material.
+ * with the material. With Remeshing on, the mesh is remeshed instead (and with TopologyChange,
+ * follows the field where it fuses or splits): the point and cell counts then change, the arrays
+ * are interpolated or carried, and TrackedPointId identifies the material vertices.
  *
  * Each step between frames n and n+1, for every vertex (vtkSMPTools threads):
  *  1. Derivatives: value, gradient, Hessian and third derivatives of f by tensor-product
@@ -60,7 +62,8 @@
  * or no surface found stop for the step (DEGENERATE). The
  * tangential motion of a sphere turning about its centre, or of a plane sliding in itself, is
  * invisible in f: there only fairing moves the vertices (Determinacy shows where). Topology
- * changes are not handled. Oriented images (non-identity direction matrix) are rejected.
+ * changes are handled only with TopologyChange on. Oriented images (non-identity
+ * direction matrix) are rejected.
  *
  * @sa vtkMetaballField vtkPaperSceneSource vtkFlyingEdges3D
  */
@@ -232,6 +235,50 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Remeshing (Botsch and Kobbelt's isotropic remeshing on OpenMesh's half-edge operations,
+   * Filters/Core/Remesh.h): the initial mesh is remeshed to edge length TargetEdgeLength (its
+   * slivers become good triangles), and after each step where an edge left [4/5, 4/3] of it the
+   * mesh is split, collapsed, flipped and relaxed there. When on, **the output's point and cell
+   * counts change** and its points are not in the input's order: every point array of the input
+   * and of the tracker is interpolated (integer arrays are copied from the nearest vertex,
+   * never blended), cell arrays are carried, and the point array TrackedPointId follows the
+   * material (kept vertices keep their id, new ones get fresh ids, never reused; an integer
+   * TrackedPointId array on the Surface input gives the initial ids). Fairing's rest lengths and
+   * rigid completion's neighbourhoods are re-derived after every change. Field data
+   * RemeshSplits, RemeshCollapses, RemeshFlips, TopologyEvents and TopologyFallbacks give one
+   * count per tracked frame (tuple 0: the start). Default off.
+   */
+  vtkSetMacro(Remeshing, bool);
+  vtkGetMacro(Remeshing, bool);
+  vtkBooleanMacro(Remeshing, bool);
+  ///@}
+
+  ///@{
+  /// The target edge length of remeshing, in length units; 0 is automatic: one grid cell (the
+  /// mean spacing of the field's grid). Default 0.
+  vtkSetClampMacro(TargetEdgeLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TargetEdgeLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * Topology change: where the mesh and the field disagree (triangles off the surface, parts
+   * of the field's surface no triangle covers), the mesh is replaced there by the field's
+   * contour (vtkFlyingEdges3D on that block of the grid), its arrays carried over from the old
+   * mesh by closest point, and the replaced region and its seam stitched and remeshed: two blobs
+   * that fuse become one surface, a neck that pinches becomes two. Works with Remeshing off too
+   * (the rest of the mesh then keeps its points and cells until a change happens). The point
+   * and cell counts change, and TrackedPointId and the per-frame counts are output whenever it
+   * is on. Default off: on the rigid scenes its detectors still fire where the topology is
+   * right (see Examples/RESULTS.md).
+   */
+  vtkSetMacro(TopologyChange, bool);
+  vtkGetMacro(TopologyChange, bool);
+  vtkBooleanMacro(TopologyChange, bool);
+  ///@}
+
+  ///@{
   /// Time at which tracking starts: the first time step at or after it. Default: the first time
   /// step (any value at or below it, e.g. the default -1e300).
   vtkSetMacro(StartTime, double);
@@ -273,6 +320,9 @@ protected:
   double NeighbourhoodRadius;
   double CompletionThreshold;
   double RigidDamping;
+  bool Remeshing;
+  double TargetEdgeLength;
+  bool TopologyChange;
   double StartTime = -1e300;
 
 private:

@@ -92,6 +92,16 @@ void DefineOptions(CommandLine& cl, Options& o)
     p(&T::SetFairingStiffness, &T::GetFairingStiffness), Bounds::In(0.0, 1.0));
   cl.Flag("--adaptive-stiffness", "per-vertex stiffness S (1 - Determinacy)",
     p(&T::SetAdaptiveStiffness, &T::GetAdaptiveStiffness));
+  cl.Flag("--remeshing", "remesh (the point and cell counts change; TrackedPointId)",
+    p(&T::SetRemeshing, &T::GetRemeshing));
+  cl.Flag("--no-remeshing", "keep the initial mesh's points and cells",
+    p(&T::SetRemeshing, &T::GetRemeshing), false);
+  cl.Real("--target-edge-length", "L", "remeshing's edge length, 0 for one grid cell",
+    p(&T::SetTargetEdgeLength, &T::GetTargetEdgeLength), Bounds::AtLeast(0.0));
+  cl.Flag("--topology-change", "fuse and split where the field does (the counts change)",
+    p(&T::SetTopologyChange, &T::GetTopologyChange));
+  cl.Flag("--no-topology-change", "keep the mesh's topology",
+    p(&T::SetTopologyChange, &T::GetTopologyChange), false);
   cl.Real("--start-time", "T", "first time step at or after T", Bind(o.StartTime))
     .DefaultText("the first");
   cl.Real("--end-time", "T", "last time step at or before T", Bind(o.EndTime))

@@ -74,36 +74,78 @@ vtkPolyData* TrackTo(vtkSurfaceTracker* tracker, double t, MessageLog* log)
   return output;
 }
 
+namespace
+{
+// Whether the tracker changed the mesh since the start: any split, collapse, flip or topology
+// event in the per-frame counts of its field data.
+bool Changed(vtkPolyData* mesh)
+{
+  for (const char* name :
+    { "RemeshSplits", "RemeshCollapses", "RemeshFlips", "TopologyEvents", "TopologyFallbacks" })
+  {
+    vtkDataArray* counts = mesh->GetFieldData()->GetArray(name);
+    for (vtkIdType i = 0; counts && i < counts->GetNumberOfTuples(); ++i)
+    {
+      if (counts->GetComponent(i, 0) != 0.0)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+}
+
 ExactError::ExactError(vtkPaperSceneSource* scene, double t0, vtkPolyData* start)
   : Scene(scene)
 {
-  double R[9], c[3];
-  scene->GetRigidMotion(t0, R, c);
-  this->Material = vtkSmartPointer<vtkPoints>::New();
-  this->Material->SetDataTypeToDouble();
-  this->Material->SetNumberOfPoints(start->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < start->GetNumberOfPoints(); ++i)
+  scene->GetRigidMotion(t0, this->R0, this->C0);
+  this->Material = this->Unmoved(start, nullptr);
+}
+
+vtkSmartPointer<vtkPoints> ExactError::Unmoved(vtkPolyData* mesh, vtkDataArray* displacement) const
+{
+  const double* R = this->R0;
+  const double* c = this->C0;
+  auto material = vtkSmartPointer<vtkPoints>::New();
+  material->SetDataTypeToDouble();
+  material->SetNumberOfPoints(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
     double x[3], x0[3];
-    start->GetPoint(i, x);
+    mesh->GetPoint(i, x);
+    if (displacement)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        x[j] -= displacement->GetComponent(i, j);
+      }
+    }
     for (int j = 0; j < 3; ++j)
     {
       x0[j] = R[0 + j] * (x[0] - c[0]) + R[3 + j] * (x[1] - c[1]) + R[6 + j] * (x[2] - c[2]);
     }
-    this->Material->SetPoint(i, x0);
+    material->SetPoint(i, x0);
   }
+  return material;
 }
 
 ExactError::Distances ExactError::Measure(double t, vtkPolyData* mesh, bool addArray) const
 {
   const vtkIdType n = mesh->GetNumberOfPoints();
-  if (n != this->Material->GetNumberOfPoints())
+  // A mesh that changed (remeshing or topology change counted in its field data): each vertex's
+  // start is its position less Displacement (carried, and interpolated on new vertices).
+  vtkDataArray* displacement = mesh->GetPointData()->GetArray("Displacement");
+  const bool remeshed = displacement && Changed(mesh);
+  const vtkSmartPointer<vtkPoints> material =
+    remeshed ? this->Unmoved(mesh, displacement) : this->Material;
+  if (n != material->GetNumberOfPoints())
   {
     throw std::runtime_error("the tracked mesh has another number of points than at the start");
   }
   vtkNew<vtkPoints> exact;
   exact->SetDataTypeToDouble();
-  this->Scene->TransformPoints(t, this->Material, exact);
+  this->Scene->TransformPoints(t, material, exact);
   vtkNew<vtkDoubleArray> error;
   error->SetName("ExactPositionError");
   error->SetNumberOfTuples(n);

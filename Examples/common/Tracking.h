@@ -9,6 +9,7 @@
 
 #include <vector>
 
+class vtkDataArray;
 class vtkPaperSceneSource;
 class vtkPoints;
 class vtkPolyData;
@@ -45,16 +46,22 @@ public:
   };
 
   /// The distances of the vertices of `mesh`, the tracked mesh at time t (the points of the start
-  /// mesh, moved); with `addArray` also as the double point array ExactPositionError of `mesh`.
-  /// Throws std::runtime_error when the mesh has another number of points than the start mesh.
+  /// mesh, moved; or, when the tracker changed the mesh (its field data counts splits,
+  /// collapses, flips or topology events), each vertex's start x(t0) = x - Displacement); with
+  /// `addArray` also as the double point array ExactPositionError of `mesh`. Throws std::runtime_error when a mesh that was not remeshed has another number of
+  /// points than the start mesh.
   Distances Measure(double t, vtkPolyData* mesh, bool addArray) const;
 
   /// A length in % of the scene's ball radius.
   double Percent(double length) const;
 
 private:
+  /// The points of `mesh` (less `displacement`, if given) carried back to time 0.
+  vtkSmartPointer<vtkPoints> Unmoved(vtkPolyData* mesh, vtkDataArray* displacement) const;
+
   vtkSmartPointer<vtkPaperSceneSource> Scene;
   vtkSmartPointer<vtkPoints> Material;
+  double R0[9], C0[3]; ///< the scene's motion at t0
 };
 }
 

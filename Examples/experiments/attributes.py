@@ -65,16 +65,17 @@ def panels(results_by_method, initial=None):
     any_r = results_by_method[ms[0]]
     lut = render.stripe_lut()
     tex = render.checker_texture(runner.CHECKER_CELLS)
-    # the carried arrays are the painted ones, unchanged: the initial panel shows them at the
-    # initial positions
-    entries = [('initial', any_r['initial'], any_r['arrays'])] if initial is None else [initial]
+    # the initial panel: the painted arrays at the initial positions (each result's own mesh:
+    # remeshing changes the triangles)
+    entries = [('initial', any_r['initial'], any_r['initial_arrays'], any_r['initial_tris'])] \
+        if initial is None else [initial]
     entries += [(scenes.METHOD_LABEL[m], results_by_method[m]['final'],
-                 results_by_method[m]['arrays']) for m in ms]
+                 results_by_method[m]['arrays'], results_by_method[m]['tris']) for m in ms]
     row1, row2 = [], []
-    for title, pts, arrays in entries:
-        poly = render.polydata(pts, any_r['tris'], {'Stripes': arrays['Stripes']})
+    for title, pts, arrays, tris in entries:
+        poly = render.polydata(pts, tris, {'Stripes': arrays['Stripes']})
         row1.append(dict(poly=poly, title=title, scalars='Stripes', lut=lut))
-        poly2 = render.polydata(pts, any_r['tris'])
+        poly2 = render.polydata(pts, tris)
         tc = numpy_to_vtk(np.ascontiguousarray(arrays['TCoords']), deep=1)
         tc.SetName('TCoords')
         poly2.GetPointData().SetTCoords(tc)

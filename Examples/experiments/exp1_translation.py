@@ -104,7 +104,7 @@ def report(args, results):
                                                                        fmin)
                                                    for m in runner.methods(args)], 20.0)
         first = chosen[0]
-        panels.insert(0, dict(poly=render.polydata(first['initial'], first['tris']),
+        panels.insert(0, dict(poly=render.polydata(first['initial'], first['initial_tris']),
                               title='initial', edges=True))
         cam = render.camera_for(render.bounds_of(first['initial'], first['final']),
                                 azimuth=-20, elevation=20, zoom=1.0)

@@ -61,7 +61,7 @@ def render_scene(results_by_method, path, title_suffix='', panel_size=(280, 250)
     rs = [results_by_method[m] for m in ms]
     panels, lut = render.error_panels(rs, [scenes.METHOD_LABEL[m] + title_suffix for m in ms],
                                       vmax)
-    panels.insert(0, dict(poly=render.polydata(rs[0]['initial'], rs[0]['tris']),
+    panels.insert(0, dict(poly=render.polydata(rs[0]['initial'], rs[0]['initial_tris']),
                           title='initial', edges=True))
     cam = render.camera_for(bounds or rs[0]['bounds'], azimuth=azimuth, elevation=elevation,
                             zoom=zoom)

@@ -36,8 +36,9 @@ def build_parser():
     p.add_argument('--jobs', type=int, default=2, help='parallel runs (default %(default)s)')
     p.add_argument('--scenes', default=','.join(SCENES), help='default %(default)s')
     p.add_argument('--methods', default=','.join(METHODS),
-                   help='tracker velocity methods by name (default %(default)s); the ceiling is '
-                   'always added')
+                   help='tracker velocity methods by name (default %(default)s), each with '
+                   'optional variants +remesh (Remeshing) and +topology (TopologyChange), e.g. '
+                   'rigid+remesh+topology; the ceiling is always added')
     p.add_argument('--bounds', default=','.join(fluid.BOUNDS), help='field boxes: %s' %
                    '; '.join('%s = %s' % kv for kv in fluid.BOUNDS.items()))
     p.add_argument('--cache', default=os.path.join(fluid.ROOT, 'out', 'fluids'),
@@ -169,10 +170,11 @@ def render_scene(rs, scene, path):
         r = rs.get(m)
         if r is None or not r['snapshots']:
             continue
-        entries = [('initial', r['initial'], r['initial_labels'])] + \
-            [('%s %.1f s' % (m, t), p, lab) for t, (p, lab) in sorted(r['snapshots'].items())]
-        for title, p, lab in entries:
-            poly = render.polydata(p, r['tris'], {'Stripes': (np.asarray(lab) % 2).astype(float)})
+        entries = [('initial', r['initial'], r['initial_labels'], r['tris'])] + \
+            [('%s %.1f s' % (m, t), snap[0], snap[1], snap[2] if len(snap) > 2 else r['tris'])
+             for t, snap in sorted(r['snapshots'].items())]
+        for title, p, lab, tris in entries:
+            poly = render.polydata(p, tris, {'Stripes': (np.asarray(lab) % 2).astype(float)})
             rows.append(dict(poly=poly, title=title, scalars='Stripes', lut=lut))
         cols = len(entries)
     if not rows:

@@ -65,10 +65,24 @@ CEILING = 'ceiling'
 TINY_PVD = os.path.join(ROOT, 'Testing', 'Data', 'Fluids', 'tiny', 'particles.pvd')
 
 
+VARIANTS = {'remesh': 'Remeshing', 'topology': 'TopologyChange'}
+
+
+def method_variant(name):
+    """(velocity method name, {tracker option: True}) of a name such as 'rigid+remesh+topology'
+    ('+remesh': Remeshing on, '+topology': TopologyChange on)."""
+    base, *flags = name.split('+')
+    for f in flags:
+        if f not in VARIANTS:
+            raise ValueError('unknown variant %r in %r (%s)' % (f, name, ', '.join(VARIANTS)))
+    return base, {VARIANTS[f]: True for f in flags}
+
+
 def method_id(name):
-    """The tracker's VelocityMethod for a name (any method the filter knows), else exit."""
+    """The tracker's VelocityMethod for a name (any method the filter knows, with variants),
+    else exit."""
     from surfacetracking import vtkSurfaceTracker
-    m = vtkSurfaceTracker.GetVelocityMethodFromName(name)
+    m = vtkSurfaceTracker.GetVelocityMethodFromName(method_variant(name)[0])
     if m < 0:
         raise ValueError('unknown velocity method %r' % name)
     return m
@@ -78,7 +92,9 @@ def method_title(name):
     if name == CEILING:
         return 'ceiling: particle velocity + projection'
     from surfacetracking import vtkSurfaceTracker
-    return vtkSurfaceTracker.GetVelocityMethodTitle(method_id(name))
+    options = method_variant(name)[1]
+    return vtkSurfaceTracker.GetVelocityMethodTitle(method_id(name)) + ''.join(
+        ' + ' + o for o in options)
 
 
 def scene_info(pvd):
@@ -387,17 +403,30 @@ def run_one(run):
     edges = runner.unique_edges(tris)
     carried = numpy_of(mesh0.GetPointData().GetArray('Label')).astype(np.int64).copy()
     ceiling = sim['method'] == CEILING
+    changing = not ceiling and bool(method_variant(sim['method'])[1])
+    polys = mesh0.GetPolys()
+    initial_label_values = numpy_of(mesh0.GetPointData().GetArray('Label')).copy()
     if not ceiling:
         tracker = vtkSurfaceTracker()
         tracker.SetInputConnection(field.GetOutputPort())
         tracker.SetSurfaceData(mesh0)
         tracker.SetVelocityMethod(method_id(sim['method']))
+        for option in method_variant(sim['method'])[1]:
+            getattr(tracker, 'Set' + option)(True)
         tracker.UpdateTimeStep(times[0])
-        pts = numpy_of(tracker.GetOutput().GetPoints().GetData()).astype(np.float64).copy()
+        out = tracker.GetOutput()
+        pts = numpy_of(out.GetPoints().GetData()).astype(np.float64).copy()
+        if method_variant(sim['method'])[1]:  # remeshed: the tracker's own triangles and labels
+            tris = triangles(out)
+            edges = runner.unique_edges(tris)
+            carried = numpy_of(out.GetPointData().GetArray('Label')).astype(np.int64).copy()
     else:
         pts, _ = Projector(field.GetOutput()).project(
             numpy_of(mesh0.GetPoints().GetData()).astype(np.float64))
-    initial = pts.copy()
+    initial, initial_tris = pts.copy(), tris
+    if changing:
+        polys = out.GetPolys()
+        initial_label_values = carried.copy()
     cps = checkpoints(times, sim['quick'])
     cp_index = sorted({int(np.argmin(np.abs(times - t))) for t in cps})
     render_index = {int(np.argmin(np.abs(times - t))) for t in run.get('render_times', [])}
@@ -433,10 +462,14 @@ def run_one(run):
             vel = numpy_of(out.GetPointData().GetArray('Velocity')).astype(np.float64)
             status = numpy_of(out.GetPointData().GetArray('Status'))
             carried = numpy_of(out.GetPointData().GetArray('Label')).astype(np.int64)
+            if changing:  # the point and cell counts change: measure on this frame's mesh
+                tris = triangles(out)
+                edges = runner.unique_edges(tris)
+                polys = out.GetPolys()
         step_ms.append(1000.0 * (time.perf_counter() - t0))
         fastest = np.linalg.norm(p_next.x - p_prev.x, axis=1).max()
-        series['step_ratio'][k] = float(np.linalg.norm(new - pts, axis=1).max() /
-                                        max(fastest, 1e-300))
+        moved = np.linalg.norm(new - pts, axis=1).max() if len(new) == len(pts) else np.nan
+        series['step_ratio'][k] = float(moved / max(fastest, 1e-300))
         pts = new
         series['stopped'][k] = float(np.mean((status == 1) | (status == 2)))
         if k % MEASURE_EVERY == 0 or k in cp_index:
@@ -451,17 +484,17 @@ def run_one(run):
                 field.UpdateTimeStep(times[k])  # the tracker's own update left it at frame k
                 image = field.GetOutput()
             mesh = point_cloud(pts)
-            mesh.SetPolys(mesh0.GetPolys())
+            mesh.SetPolys(polys)
             cov, dmed, dp95 = coverage_and_distance(contour(image), mesh, h)
             series['coverage'][k], series['dist_med'][k], series['dist_p95'][k] = cov, dmed, dp95
         if k in render_index:
-            snapshots[float(times[k])] = (pts.copy(), carried.copy())
+            snapshots[float(times[k])] = (pts.copy(), carried.copy(), tris.copy())
         p_prev = p_next
     for k in cp_index:
         rows.append(dict(t=float(times[k]), **{s: float(series[s][k]) for s in SERIES}))
     return dict(key=runner.key(run), label=run['label'], sim=sim, times=times, series=series,
-                rows=rows, snapshots=snapshots, tris=tris, initial=initial,
-                initial_labels=numpy_of(mesh0.GetPointData().GetArray('Label')).copy(),
+                rows=rows, snapshots=snapshots, tris=initial_tris, initial=initial,
+                initial_labels=initial_label_values,
                 n_vertices=len(initial), n_particles=len(x0), spacing=h,
                 dims=list(field.GetOutput().GetDimensions()),
                 bounds=list(field.GetOutput().GetBounds()), container=info['container'],

@@ -171,6 +171,8 @@ def run_one(run):
     p0 = vtk_to_numpy(out.GetPoints().GetData()).astype(np.float64).copy()
     tris = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).astype(np.int64).reshape(-1, 3)
     edges = unique_edges(tris)
+    initial_tris = tris
+    initial_arrays = point_arrays(out)
     init = vtkPoints()
     init.SetDataTypeToDouble()
     init.SetData(numpy_to_vtk(p0, deep=1))
@@ -188,12 +190,21 @@ def run_one(run):
         os.makedirs(folder, exist_ok=True)
         entries.append(_write_frame(folder, 0, times[0], out, np.zeros(len(p0))))
     pts, err = p0, np.zeros(len(p0))
+    remeshed = tracker.GetRemeshing()
     for k in range(1, n):
         t0 = time.perf_counter()
         tracker.UpdateTimeStep(times[k])
         step_ms[k] = 1000.0 * (time.perf_counter() - t0)
         out = tracker.GetOutput()
         pts = vtk_to_numpy(out.GetPoints().GetData()).astype(np.float64)
+        if remeshed:
+            # The mesh changes: each vertex's material start is its position less Displacement
+            # (carried, interpolated on new vertices), and the triangles are the frame's own.
+            start = pts - vtk_to_numpy(out.GetPointData().GetArray('Displacement'))
+            init.SetData(numpy_to_vtk(np.ascontiguousarray(start), deep=1))
+            tris = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).astype(np.int64)
+            tris = tris.reshape(-1, 3)
+            edges = unique_edges(tris)
         scenes_t = times[k]
         pipe.source.TransformPoints(scenes_t, init, moved)
         exact = vtk_to_numpy(moved.GetData())
@@ -205,18 +216,26 @@ def run_one(run):
     if folder:
         write_pvd(os.path.join(folder, 'tracked.pvd'), entries)
     status = vtk_to_numpy(out.GetPointData().GetArray('Status'))
+    arrays = point_arrays(out)
+    return dict(key=key(run), label=label(run), sim=sim, times=times, mean_err=mean_err,
+                max_err=max_err, min_angle=q_min, min_angle_p1=q_p1, edge_spread=q_spread,
+                step_ms=step_ms, setup_s=setup_s, n_vertices=len(p0), n_triangles=len(tris),
+                dims=list(pipe.dims), spacing=pipe.spacing, bounds=list(pipe.bounds),
+                initial=p0, initial_tris=initial_tris, initial_arrays=initial_arrays,
+                final=pts.copy(), final_err=err.copy(), tris=tris,
+                status=np.bincount(status.astype(np.int64), minlength=4).tolist(),
+                arrays=arrays, length_scale=tracker.GetLengthScale(), pvd=folder)
+
+
+def point_arrays(out):
+    """The painted and per-vertex arrays of an output, copied (those it has)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
     arrays = {}
     for name in ('Stripes', 'TCoords', 'Determinacy'):
         a = out.GetPointData().GetArray(name)
         if a is not None:
             arrays[name] = vtk_to_numpy(a).astype(np.float64).copy()
-    return dict(key=key(run), label=label(run), sim=sim, times=times, mean_err=mean_err,
-                max_err=max_err, min_angle=q_min, min_angle_p1=q_p1, edge_spread=q_spread,
-                step_ms=step_ms, setup_s=setup_s, n_vertices=len(p0), n_triangles=len(tris),
-                dims=list(pipe.dims), spacing=pipe.spacing, bounds=list(pipe.bounds),
-                initial=p0, final=pts.copy(), final_err=err.copy(), tris=tris,
-                status=np.bincount(status.astype(np.int64), minlength=4).tolist(),
-                arrays=arrays, length_scale=tracker.GetLengthScale(), pvd=folder)
+    return arrays
 
 
 def _cost(run):

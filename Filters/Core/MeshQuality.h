@@ -5,6 +5,7 @@
 #include "GridField.h"
 
 #include <array>
+#include <cstddef>
 #include <vector>
 
 namespace surftrack
@@ -21,6 +22,17 @@ struct MeshQuality
 
 MeshQuality MeasureQuality(
   const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
+
+/// Number of connected components of the triangles (vertices joined by edges; points used by no
+/// triangle are not counted).
+int CountComponents(std::size_t pointCount, const std::vector<std::array<int, 3>>& triangles);
+
+/// Pairs of triangles (i < j) that intersect and share no vertex: candidates from a uniform grid
+/// of cell size `cell` over the triangles' boxes, then a separating-axis test (the two normals,
+/// the nine edge cross products, and the six in-plane edge normals for coplanar pairs). At most
+/// `limit` pairs are returned.
+std::vector<std::array<int, 2>> SelfIntersections(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 3>>& triangles, double cell, std::size_t limit = 1000);
 }
 
 #endif

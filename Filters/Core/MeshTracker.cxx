@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace surftrack
 {
@@ -17,6 +18,15 @@ double MaxProjectionStep(const GridField& f)
 {
   return 4.0 * f.MeanSpacing();
 }
+}
+
+ProjectionLimits StepLimits(const GridField& f, int iterations)
+{
+  return { iterations, std::min(1e-9, 1e-9 * f.MeanSpacing()), MaxProjectionStep(f) };
+}
+
+namespace
+{
 
 // How far a vertex that finds no surface by Newton searches for it along a line: twice the
 // longest Newton step.
@@ -52,13 +62,6 @@ bool OntoSurface(const GridField& f, double iso, Vec3& x, int iterations, const 
   }
   x = y;
   return true;
-}
-
-// The limits of the step's projections: steps of at most MaxProjectionStep, converged below the
-// smaller of 1e-9 length units and 1e-9 cells.
-ProjectionLimits StepLimits(const GridField& f, int iterations)
-{
-  return { iterations, std::min(1e-9, 1e-9 * f.MeanSpacing()), MaxProjectionStep(f) };
 }
 
 // The field's sample at x between two frames: the jet interpolated at a in [0,1], time
@@ -231,11 +234,25 @@ void RecoverInitialPoints(const GridField& field, const TrackerOptions& options,
 
 void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
   std::vector<std::array<int, 3>> triangles, const TrackerOptions& options,
-  const ParallelFor& parallelFor, const NeighbourSearch& search)
+  const ParallelFor& parallelFor, const NeighbourSearch& search, MeshAttributes attributes,
+  const RegionContour& contour)
 {
   this->Opt = options;
   this->Dist = Distribution();
   this->Search = search;
+  this->Contour = contour;
+  this->Attr = std::move(attributes);
+  if (this->Attr.ids.size() != points.size())
+  {
+    this->Attr.ids.resize(points.size());
+    std::iota(this->Attr.ids.begin(), this->Attr.ids.end(), std::int64_t(0));
+  }
+  this->NextId = 0;
+  for (const std::int64_t id : this->Attr.ids)
+  {
+    this->NextId = std::max(this->NextId, id + 1);
+  }
+  this->Change = MeshChanges();
   this->X = std::move(points);
   this->Tris = std::move(triangles);
   const size_t n = this->X.size();
@@ -253,6 +270,11 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
     this->Stat, parallelFor);
   this->Length =
     MedianCurvatureRadius(field, options.velocity.formula, this->X, this->Stat, this->Dist);
+  this->MeshChanged = options.remeshing.enabled;
+  if (options.remeshing.enabled)
+  {
+    this->Remesh(field, options.remeshing.initialIterations, Relaxation::All, {}, parallelFor);
+  }
   this->DeriveConnectivity();
 }
 
@@ -532,7 +554,35 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   this->Dist.Sync(Arrays(this->X)); // the fairing reads the ghosts' positions
   clock.Lap(&StepTimings::projection);
 
-  const FairingOptions& fairing = options.fairing;
+  this->Fair(f1, parallelFor);
+  clock.Lap(&StepTimings::fairing);
+
+  this->Change = MeshChanges();
+  const RemeshingOptions& remeshing = options.remeshing;
+  // Where the topology changed, the contour's slivers and the seams need a few iterations (with
+  // or without remeshing elsewhere).
+  // Not in a distributed run (ImportState): the mesh's changes are not distributed yet.
+  const bool local = !this->Dist.Distributed();
+  std::vector<char> active;
+  bool changed = local && remeshing.topologyChange && this->Contour &&
+    this->ChangeTopology(f1, parallelFor, active);
+  if (changed || (local && remeshing.enabled && this->OutOfBand(f1)))
+  {
+    const int iterations = changed ? remeshing.initialIterations : remeshing.stepIterations;
+    changed =
+      this->Remesh(f1, iterations, Relaxation::Touched, std::move(active), parallelFor) || changed;
+  }
+  if (changed)
+  {
+    this->MeshChanged = true;
+    this->DeriveConnectivity();
+  }
+  clock.Lap(&StepTimings::remeshing);
+}
+
+void MeshTracker::Fair(const GridField& f1, const ParallelFor& parallelFor)
+{
+  const FairingOptions& fairing = this->Opt.fairing;
   if (fairing.iterations <= 0 || !(fairing.stiffness > 0.0))
   {
     return;
@@ -549,13 +599,13 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   }
   const std::vector<Vec3> unfaired = this->X;
   const ProjectionLimits fairingLimits = StepLimits(f1, fairing.projectionIterations);
-  FairMesh(f1, iso, this->Ring, strength, fairing.iterations, fairingLimits, this->X, parallelFor,
-    this->Dist);
+  FairMesh(f1, this->Opt.iso, this->Ring, strength, fairing.iterations, fairingLimits, this->X,
+    parallelFor, this->Dist);
   for (size_t i = 0; i < this->X.size(); ++i)
   {
     this->FairDisp[i] =
       this->Dist.Owns(i) && this->X[i].allFinite() ? (this->X[i] - unfaired[i]).norm() : 0.0;
   }
-  clock.Lap(&StepTimings::fairing);
 }
+
 }

@@ -18,12 +18,16 @@
 #define SurfaceTracking_MeshTracker_h
 
 #include "Fairing.h"
+#include "Projection.h"
+#include "Remesh.h"
 #include "RigidCompletion.h"
+#include "Topology.h"
 #include "TrackerOptions.h"
 #include "Velocity.h"
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace surftrack
@@ -45,8 +49,37 @@ struct StepTimings
   double projection = 0.0;  ///< moving the vertices: the half step, the step and their
                             ///< projections (stopped vertices onto f0, the step onto f1)
   double fairing = 0.0;     ///< FairMesh and the fairing displacements
-  double Sum() const { return this->derivatives + this->solve + this->projection + this->fairing; }
+  double remeshing = 0.0;   ///< topology change and remeshing (when enabled)
+  double Sum() const
+  {
+    return this->derivatives + this->solve + this->projection + this->fairing + this->remeshing;
+  }
 };
+
+/// The caller's attributes of the mesh given to Start(), carried through every change of the mesh
+/// (Remesh.h: Linear channels interpolated, Nearest ones copied).
+struct MeshAttributes
+{
+  std::vector<Channel> point;    ///< each #V tuples
+  std::vector<Channel> cell;     ///< each #F tuples
+  std::vector<std::int64_t> ids; ///< #V persistent ids, or empty: 0 .. #V-1
+};
+
+/// What remeshing and topology change did in one Start() or Step().
+struct MeshChanges
+{
+  long splits = 0;
+  long collapses = 0;
+  long flips = 0;
+  long topologyEvents = 0;     ///< regions where the mesh was replaced by the field's contour
+  long globalReplacements = 0; ///< the whole mesh replaced: the fallback (Topology.h)
+  /// What the topology check found (TopologyResult): triangles off the surface, uncovered cells.
+  std::array<long, 2> detections{ { 0, 0 } };
+};
+
+/// The limits of a step's projections onto the surface of f: `iterations`, steps of at most 4
+/// cells, converged below the smaller of 1e-9 length units and 1e-9 cells.
+ProjectionLimits StepLimits(const GridField& f, int iterations);
 
 /// The median radius of curvature (inverse root mean square of the principal curvatures,
 /// sqrt(2 H^2 - K)) of field at the tracked points X (status Tracked) owned here, over all
@@ -93,12 +126,18 @@ public:
   /// mesh: the one-ring fairing springs with their rest lengths and, for rigid completion, the
   /// material neighbourhoods of radius options.rigid.neighbourhoodRadius * LengthScale(), found
   /// with `search`. Resets all state; the options hold for every later Step().
+  /// With options.remeshing.enabled the projected mesh is then remeshed (Remesh.h), carrying
+  /// `attributes` (as later remeshing and topology changes do); topology changes need `contour`.
   void Start(const GridField& field, std::vector<Vec3> points,
     std::vector<std::array<int, 3>> triangles, const TrackerOptions& options,
-    const ParallelFor& parallelFor = SerialFor, const NeighbourSearch& search = ExhaustiveSearch);
+    const ParallelFor& parallelFor = SerialFor, const NeighbourSearch& search = ExhaustiveSearch,
+    MeshAttributes attributes = MeshAttributes(), const RegionContour& contour = RegionContour());
 
   /// Advance from f0 (time t0) to f1 (t0 + dt), dt > 0, the two grids of equal geometry. With
-  /// `timings`, the phases are timed into it (their sum is the whole step but its set-up).
+  /// `timings`, the phases are timed into it (their sum is the whole step but its set-up). With
+  /// remeshing enabled, the mesh is then changed where the field's topology differs from it
+  /// (topologyChange) and remeshed where an edge left [4/5, 4/3] L: the points, triangles and
+  /// attributes change, and so do the rest lengths and neighbourhoods derived from them.
   void Step(const GridField& f0, const GridField& f1, double dt,
     const ParallelFor& parallelFor = SerialFor, StepTimings* timings = nullptr);
 
@@ -120,6 +159,14 @@ public:
   const std::vector<double>& FairingDisplacement() const { return this->FairDisp; }
   const std::vector<VertexStatus>& Status() const { return this->Stat; }
   ///@}
+  /// The mesh's triangles (#F), and the attributes given to Start() on the current mesh.
+  const std::vector<std::array<int, 3>>& Triangles() const { return this->Tris; }
+  const MeshAttributes& Attributes() const { return this->Attr; }
+  /// What remeshing and topology change did in the last Start() or Step().
+  const MeshChanges& Changes() const { return this->Change; }
+  /// True when the points or triangles are no longer those given to Start() (moved along):
+  /// remeshed at the start, or changed by a later remeshing or topology change.
+  bool MeshHasChanged() const { return this->MeshChanged; }
   /// The options given to Start().
   const TrackerOptions& Options() const { return this->Opt; }
 
@@ -145,6 +192,26 @@ private:
   /// connectivity calls it again.
   void DeriveConnectivity();
 
+  /// Fairing after a step, on f1.
+  void Fair(const GridField& f1, const ParallelFor& parallelFor);
+  /// Remesh on `field` (RemeshOptions from the tracker's), carrying the tracker's per-vertex state
+  /// and the attributes; true when an operation changed the connectivity (the caller re-derives
+  /// what follows from it).
+  bool Remesh(const GridField& field, int iterations, Relaxation relaxation,
+    std::vector<char> active, const ParallelFor& parallelFor);
+  /// Replace the mesh where it disagrees with `field` (Topology.h); true when it did. The new
+  /// vertices and the seams come back in `active`.
+  bool ChangeTopology(
+    const GridField& field, const ParallelFor& parallelFor, std::vector<char>& active);
+  /// The mesh, the attributes and the per-vertex state as one SurfaceMesh (the tracker's state
+  /// as its last five point channels), moved out of the tracker, and back.
+  SurfaceMesh Pack();
+  void Unpack(SurfaceMesh&& mesh);
+  /// The target edge length on `field`'s grid.
+  double TargetLength(const GridField& field) const;
+  /// True when an edge is outside [4/5, 4/3] L.
+  bool OutOfBand(const GridField& field) const;
+
   /// The field's samples at positions P (#V), interpolated at a in [0, 1] between the frames;
   /// flags the vertices outside the grid or degenerate, which are not sampled (sampled[i] = 0).
   void Jets(const GridField& f0, const GridField& f1, double dt, double a,
@@ -158,6 +225,7 @@ private:
   TrackerOptions Opt;
   Distribution Dist; // the whole mesh here, unless a distributed run imported its part
   NeighbourSearch Search = ExhaustiveSearch;
+  RegionContour Contour;
   double Length = 1.0;
   // The mesh and what follows from it.
   std::vector<Vec3> X;
@@ -168,6 +236,11 @@ private:
   std::vector<Vec3> V;
   std::vector<double> Res, Det, FairDisp;
   std::vector<VertexStatus> Stat;
+  // The caller's attributes and the persistent ids, carried through remeshing.
+  MeshAttributes Attr;
+  std::int64_t NextId = 0;
+  MeshChanges Change;
+  bool MeshChanged = false;
 };
 }
 

@@ -93,6 +93,7 @@ private:
   Vec3 P(VH v) const { return ToEigen(this->M.point(v)); }
   int Row(VH v) const { return this->M.property(this->VRow, v); }
   bool Locked(VH v) const { return this->S.locked[static_cast<size_t>(this->Row(v))] != 0; }
+  void Touch(VH v) { this->Touched[static_cast<size_t>(this->Row(v))] = 1; }
   int AppendVertexRow();
   int AppendFaceRow();
   bool CanCollapse(HH h) const;
@@ -110,6 +111,9 @@ private:
   OpenMesh::VPropHandleT<int> VRow;
   OpenMesh::FPropHandleT<int> FRow;
   std::size_t VertexRows = 0, FaceRows = 0;
+  // Per vertex row: created or changed by an operation (or active), and the last projection's
+  // failure; the vertices (by index) that steps 4 and 5 move this iteration.
+  std::vector<char> Touched, Failed, Moving;
 };
 
 int Remesher::AppendVertexRow()
@@ -120,6 +124,8 @@ int Remesher::AppendVertexRow()
   }
   this->S.ids.push_back(this->S.nextId++);
   this->S.locked.push_back(0);
+  this->Touched.push_back(1);
+  this->Failed.push_back(0);
   return static_cast<int>(this->VertexRows++);
 }
 
@@ -169,10 +175,21 @@ bool Remesher::Build()
   {
     this->Counts.error = "a triangle's vertex index is out of range";
   }
+  for (size_t i = 0; i < nv && this->Counts.error.empty(); ++i)
+  {
+    if (!s.points[i].allFinite() && (s.locked.empty() || !s.locked[i]))
+    {
+      this->Counts.error = "a point that is not locked is not finite";
+    }
+  }
   if (!this->Counts.error.empty())
   {
     return false;
   }
+  this->Touched = s.active;
+  this->Touched.resize(nv, 0);
+  this->Failed.assign(nv, 0);
+  s.active.clear();
   if (s.ids.empty())
   {
     s.ids.resize(nv);
@@ -289,6 +306,8 @@ void Remesher::SplitLong()
     const VH v = this->M.add_vertex(ToOM(0.5 * (this->P(a) + this->P(b))));
     this->M.split_copy(eh, v); // the new triangles copy their parents' face rows
     this->M.property(this->VRow, v) = row;
+    this->Touch(a);
+    this->Touch(b);
     ++this->Counts.splits;
     for (const EH around : this->M.ve_range(v))
     {
@@ -381,6 +400,7 @@ void Remesher::CollapseShort()
     if (remove0 || remove1)
     {
       this->M.collapse(remove0 ? h01 : h10);
+      this->Touch(remove0 ? v1 : v0);
       ++this->Counts.collapses;
     }
   }
@@ -467,6 +487,10 @@ void Remesher::Flip()
       this->M.property(this->FRow, f1) = row;
     }
     this->M.flip(eh); // OpenMesh keeps the two face handles
+    for (const VH v : quad)
+    {
+      this->Touch(v);
+    }
     ++this->Counts.flips;
   }
 }
@@ -474,12 +498,34 @@ void Remesher::Flip()
 void Remesher::Relax()
 {
   const size_t n = this->M.n_vertices();
+  // Which vertices move: all, or the touched ones and their neighbours; every touched vertex is
+  // projected (a new one sits on a chord).
+  this->Moving.assign(n, 0);
+  for (size_t i = 0; i < n; ++i)
+  {
+    const VH v(static_cast<int>(i));
+    if (this->Opt.relaxation == Relaxation::All || this->Touched[this->Row(v)])
+    {
+      this->Moving[i] = 1;
+      if (this->Opt.relaxation == Relaxation::Touched)
+      {
+        for (const VH w : this->M.vv_range(v))
+        {
+          this->Moving[w.idx()] = 1;
+        }
+      }
+    }
+  }
+  if (this->Opt.relaxation == Relaxation::None)
+  {
+    return;
+  }
   std::vector<Move> moves(n);
   this->For(n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
       const VH v(static_cast<int>(i));
-      if (this->M.is_isolated(v) || this->M.is_boundary(v) || this->Locked(v))
+      if (!this->Moving[i] || this->M.is_isolated(v) || this->M.is_boundary(v) || this->Locked(v))
       {
         continue;
       }
@@ -587,22 +633,26 @@ void Remesher::Project()
     for (std::size_t i = begin; i < end; ++i)
     {
       const VH v(static_cast<int>(i));
-      if (this->Locked(v))
+      if (!this->Moving[i] || this->Locked(v))
       {
         continue;
       }
       Vec3 x = this->P(v);
-      if (this->Surf.project(x) && x.allFinite())
+      failed[i] = !(this->Surf.project(x) && x.allFinite());
+      if (!failed[i])
       {
         this->M.set_point(v, ToOM(x));
       }
-      else
-      {
-        failed[i] = 1;
-      }
     }
   });
-  this->Counts.projectionFailures = std::count(failed.begin(), failed.end(), 1);
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (this->Moving[i])
+    {
+      this->Failed[this->Row(VH(static_cast<int>(i)))] = failed[i];
+    }
+  }
+  this->Counts.projectionFailures = std::count(this->Failed.begin(), this->Failed.end(), 1);
 }
 
 void Remesher::Extract()
@@ -645,10 +695,12 @@ void Remesher::Extract()
   gather(s.cellChannels, frow);
   std::vector<std::int64_t> ids(nv);
   std::vector<char> locked(nv);
+  s.unprojected.assign(nv, 0);
   for (size_t i = 0; i < nv; ++i)
   {
     ids[i] = s.ids[vrow[i]];
     locked[i] = s.locked[vrow[i]];
+    s.unprojected[i] = this->Failed[vrow[i]];
   }
   s.ids = std::move(ids);
   s.locked = std::move(locked);
@@ -672,10 +724,7 @@ RemeshCounts Remesh(SurfaceMesh& mesh, const RemeshOptions& options,
     {
       r.Flip();
     }
-    if (options.relaxation)
-    {
-      r.Relax();
-    }
+    r.Relax();
     r.Project();
   }
   r.Extract();

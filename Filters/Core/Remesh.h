@@ -86,8 +86,14 @@ struct SurfaceMesh
   std::vector<std::int64_t> ids;
   std::int64_t nextId = 0; ///< the next fresh id: larger than every id ever given
   /// #V or empty: a locked vertex (nonzero) is never moved, projected or collapsed away, and its
-  /// edges are not split (e.g. a vertex the tracker stopped).
+  /// edges are not split (e.g. a vertex the tracker stopped). Only a locked point may be
+  /// non-finite.
   std::vector<char> locked;
+  /// #V or empty: vertices to relax in Relaxation::Touched mode besides those an operation
+  /// touches (e.g. a seam just stitched). Cleared by Remesh().
+  std::vector<char> active;
+  /// Output, #V: nonzero where the last projection failed (the vertex stays off the surface).
+  std::vector<char> unprojected;
 };
 
 /// The surface, known only through these (both called concurrently from several threads).
@@ -99,12 +105,21 @@ struct SurfaceCallbacks
   std::function<bool(const Vec3& x, Vec3& normal)> normal;
 };
 
+/// Which vertices steps 4 and 5 (relaxation, projection) move.
+enum class Relaxation
+{
+  None,    ///< no relaxation; only new vertices are projected
+  Touched, ///< the vertices an operation created or changed, the active ones, and their
+           ///< neighbours: the rest of the mesh stays bitwise as it was
+  All      ///< every vertex (Botsch and Kobbelt)
+};
+
 struct RemeshOptions
 {
-  double targetEdgeLength = 1.0; ///< L, length units, > 0
-  int iterations = 5;            ///< Botsch-Kobbelt iterations (split, collapse, flip, relax)
-  bool flips = true;             ///< step 3
-  bool relaxation = true;        ///< step 4
+  double targetEdgeLength = 1.0;           ///< L, length units, > 0
+  int iterations = 5;                      ///< iterations of steps 1-5
+  bool flips = true;                       ///< step 3
+  Relaxation relaxation = Relaxation::All; ///< step 4 (and which vertices step 5 projects)
 };
 
 /// What one Remesh() call did.

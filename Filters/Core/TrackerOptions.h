@@ -85,6 +85,25 @@ struct ProjectionOptions
   int iterations = 10;
 };
 
+/// Remeshing and topology change (Remesh.h, Topology.h). With both off, or with topology change
+/// alone until the field's topology changes, the tracker keeps the initial mesh's points and
+/// cells, as the paper does.
+struct RemeshingOptions
+{
+  /// Remesh the initial mesh, and after each step where an edge left [4/5, 4/3] L.
+  bool enabled = false;
+  /// L, length units; 0: automatic, one grid cell (AutomaticEdgeLength in Remesh.h).
+  double targetEdgeLength = 0.0;
+  /// Remeshing iterations of the initial mesh (a contour's slivers need a few).
+  int initialIterations = 5;
+  /// Remeshing iterations after a step (the mesh is nearly right already).
+  int stepIterations = 1;
+  /// Where the mesh and the field disagree (they fuse or split), replace the mesh there by the
+  /// field's contour (Topology.h) and remesh it there (also with remeshing off: the rest of the
+  /// mesh is then left as it is). Needs a contour callback in MeshTracker::Start.
+  bool topologyChange = false;
+};
+
 struct TrackerOptions
 {
   double iso = 0.0; ///< the tracked surface f = iso
@@ -92,6 +111,7 @@ struct TrackerOptions
   RigidCompletionOptions rigid;
   FairingOptions fairing;
   ProjectionOptions projection;
+  RemeshingOptions remeshing;
 };
 }
 

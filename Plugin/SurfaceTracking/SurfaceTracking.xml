@@ -391,6 +391,48 @@
           fairing.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetRemeshing"
+                         default_values="0"
+                         name="Remeshing"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Isotropic remeshing (Botsch and Kobbelt, on OpenMesh's half-edge operations): the
+          initial mesh is remeshed to Target Edge Length, and after each step the mesh is split,
+          collapsed, flipped and relaxed where an edge left [4/5, 4/3] of it. When on, the
+          output's point and cell counts change: every point array is interpolated (integer
+          arrays copied from the nearest vertex, never blended), cell arrays are carried, and
+          the point array TrackedPointId follows the material. Field data counts the splits,
+          collapses, flips and topology events of each frame. Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty command="SetTargetEdgeLength"
+                            default_values="0"
+                            name="TargetEdgeLength"
+                            number_of_elements="1">
+        <DoubleRangeDomain min="0" name="range" />
+        <Documentation>
+          The edge length remeshing aims at, in length units; 0 is automatic: one grid cell.
+          Default 0.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="Remeshing" value="1" />
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty command="SetTopologyChange"
+                         default_values="0"
+                         name="TopologyChange"
+                         number_of_elements="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Where the mesh and the field disagree (triangles off the surface, parts of the
+          field's surface no triangle covers), the mesh is replaced there by the field's contour,
+          its arrays carried over by closest point and the region and its seam remeshed, so that
+          blobs fuse and split as the field does (with Remeshing off too). The point and cell
+          counts then change. Default off.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty command="SetStartTime"
                             default_values="-1e300"
                             name="StartTime"
@@ -552,6 +594,11 @@
         <Property name="FairingStiffness" />
         <Property name="AdaptiveStiffness" />
         <Property name="ProjectionIterations" />
+      </PropertyGroup>
+      <PropertyGroup label="Remeshing">
+        <Property name="Remeshing" />
+        <Property name="TargetEdgeLength" />
+        <Property name="TopologyChange" />
       </PropertyGroup>
       <PropertyGroup label="Time">
         <Property name="StartTime" />

@@ -30,3 +30,10 @@ add_executable(TestRemeshQuality TestRemeshQuality.cxx)
 target_link_libraries(TestRemeshQuality PRIVATE SurfaceTrackingCore VTK::CommonCore
   VTK::CommonDataModel VTK::FiltersCore)
 add_test(NAME Cxx.TestRemeshQuality COMMAND TestRemeshQuality)
+
+# Topology change (Filters/Core/Topology.h) on meshes of the wrong topology for the field, with
+# VTK's contour filter as the region contour.
+add_executable(TestCoreTopology TestCoreTopology.cxx)
+target_link_libraries(TestCoreTopology PRIVATE SurfaceTrackingCore VTK::CommonCore
+  VTK::CommonDataModel VTK::FiltersCore VTK::ImagingCore)
+add_test(NAME Cxx.TestCoreTopology COMMAND TestCoreTopology)

@@ -144,6 +144,21 @@ expected = [-0.5 + SPEED * scene_times[-1], 0.0, 0.0]
 check(np.linalg.norm(centre - expected) <= 0.05 * SPEED * scene_times[-1],
       "Surface input: centre %s moved to %s" % (centre.round(4), expected))
 
+# The Remeshing group: off by default; on, the Sphere source's long thin triangles are remeshed
+# (other point counts), Normals still carried, TrackedPointId added.
+check(seeded.Remeshing == 0 and seeded.TopologyChange == 0 and seeded.TargetEdgeLength == 0,
+      "Remeshing, TopologyChange off and TargetEdgeLength 0 (automatic) by default")
+remeshed = SurfaceTracker(Input=field, Surface=sphere, SelectInputScalars=["POINTS", "Metaball"],
+                          FairingIterations=5, Remeshing=1, TopologyChange=1)
+mesh = fetch(remeshed, scene_times[-1])
+pd = mesh.GetPointData()
+ids = pd.GetArray("TrackedPointId")
+check(mesh.GetNumberOfPoints() != surface_points and ids is not None
+      and pd.GetArray("Normals") is not None
+      and mesh.GetFieldData().GetArray("RemeshSplits") is not None,
+      "Remeshing: %d points (the sphere source had %d), TrackedPointId, Normals, counts"
+      % (mesh.GetNumberOfPoints(), surface_points))
+
 if FAILURES:
     print("%d check(s) failed" % len(FAILURES))
     sys.exit(1)

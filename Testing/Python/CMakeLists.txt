@@ -7,6 +7,7 @@ set(surfacetracking_python_tests
   TestPaperSceneSource
   TestSurfaceTracker
   TestSurfaceTrackerNoVertexLost
+  TestSurfaceTrackerRemeshing
   TestSurftrackCLI)
 foreach (name IN LISTS surfacetracking_python_tests)
   if (EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${name}.py")

@@ -84,18 +84,22 @@ def main():
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--variants", action="store_true",
                    help="also the runs with non-default parameters (VARIANTS)")
+    p.add_argument("--extra", default="",
+                   help="more surftrack options for every run, e.g. --extra=--no-topology-change")
     a = p.parse_args()
     exe = os.path.join(a.build, "bin", "surftrack")
     with tempfile.TemporaryDirectory() as tmp:
         for scene in a.scenes.split(","):
             runs = track(exe, os.path.join(tmp, scene), scene, a.methods, a.grid,
-                         a.frames_per_revolution, a.steps, ["--threads", str(a.threads)])
+                         a.frames_per_revolution, a.steps,
+                         ["--threads", str(a.threads)] + a.extra.split())
             for method, files in runs:
                 for f in files:
                     for line in mesh_lines(f, f"{scene} {method} {os.path.basename(f)}"):
                         print(line)
         for name, scene, methods, extra in VARIANTS if a.variants else []:
-            runs = track(exe, os.path.join(tmp, name), scene, methods, 40, 60, 12, extra)
+            runs = track(exe, os.path.join(tmp, name), scene, methods, 40, 60, 12,
+                         extra + a.extra.split())
             for method, files in runs:
                 for f in files:
                     for line in mesh_lines(f, f"{name}:{scene} {method} {os.path.basename(f)}"):

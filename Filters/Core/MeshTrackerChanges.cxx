@@ -1,0 +1,170 @@
+// MeshTracker's remeshing and topology change (MeshTracker.h): the target length, the band
+// test, the mesh packed with the tracker's per-vertex state for Remesh and ChangeTopology, and
+// unpacked after.
+#include "MeshTracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+
+namespace surftrack
+{
+double MeshTracker::TargetLength(const GridField& field) const
+{
+  const double L = this->Opt.remeshing.targetEdgeLength;
+  return L > 0.0 ? L : AutomaticEdgeLength(field.MeanSpacing());
+}
+
+bool MeshTracker::OutOfBand(const GridField& field) const
+{
+  const double L = this->TargetLength(field);
+  const double low2 = std::pow(0.8 * L, 2), high2 = std::pow(4.0 / 3.0 * L, 2);
+  const MeshRings& r = this->Ring;
+  for (size_t i = 0; i + 1 < r.offsets.size(); ++i)
+  {
+    for (int k = r.offsets[i]; k < r.offsets[i + 1]; ++k)
+    {
+      const size_t j = static_cast<size_t>(r.neighbours[k]);
+      if (j <= i || this->Stat[i] == VertexStatus::OutsideGrid ||
+        this->Stat[j] == VertexStatus::OutsideGrid)
+      {
+        continue;
+      }
+      const double l2 = (this->X[i] - this->X[j]).squaredNorm();
+      if (l2 < low2 || l2 > high2)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+SurfaceMesh MeshTracker::Pack()
+{
+  // The mesh with the caller's attributes, then the tracker's own per-vertex state.
+  SurfaceMesh m;
+  const size_t n = this->X.size();
+  m.points = std::move(this->X);
+  m.triangles = std::move(this->Tris);
+  m.pointChannels = std::move(this->Attr.point);
+  m.cellChannels = std::move(this->Attr.cell);
+  m.ids = std::move(this->Attr.ids);
+  m.nextId = this->NextId;
+  Channel velocity{ "Velocity", 3, ChannelMode::Linear, {} };
+  Channel residual{ "Residual", 1, ChannelMode::Linear, std::move(this->Res) };
+  Channel determinacy{ "Determinacy", 1, ChannelMode::Linear, std::move(this->Det) };
+  Channel fairing{ "FairingDisplacement", 1, ChannelMode::Linear, std::move(this->FairDisp) };
+  Channel status{ "Status", 1, ChannelMode::Nearest, {} };
+  m.locked.resize(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    velocity.values.insert(velocity.values.end(), this->V[i].data(), this->V[i].data() + 3);
+    status.values.push_back(static_cast<double>(this->Stat[i]));
+    m.locked[i] = this->Stat[i] == VertexStatus::OutsideGrid || !m.points[i].allFinite();
+  }
+  for (Channel* c : { &velocity, &residual, &determinacy, &fairing, &status })
+  {
+    m.pointChannels.push_back(std::move(*c));
+  }
+  return m;
+}
+
+void MeshTracker::Unpack(SurfaceMesh&& m)
+{
+  const size_t nv = m.points.size();
+  const size_t user = m.pointChannels.size() - 5;
+  const std::vector<double>& v = m.pointChannels[user].values;
+  this->V.resize(nv);
+  for (size_t i = 0; i < nv; ++i)
+  {
+    this->V[i] = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+  }
+  this->Res = std::move(m.pointChannels[user + 1].values);
+  this->Det = std::move(m.pointChannels[user + 2].values);
+  this->FairDisp = std::move(m.pointChannels[user + 3].values);
+  const std::vector<double>& st = m.pointChannels[user + 4].values;
+  this->Stat.resize(nv);
+  for (size_t i = 0; i < nv; ++i)
+  {
+    this->Stat[i] = static_cast<VertexStatus>(static_cast<int>(st[i]));
+    if (i < m.unprojected.size() && m.unprojected[i] && this->Stat[i] != VertexStatus::OutsideGrid)
+    {
+      this->Stat[i] = VertexStatus::Degenerate; // no surface within reach of its new position
+    }
+  }
+  m.pointChannels.resize(user);
+  this->X = std::move(m.points);
+  this->Tris = std::move(m.triangles);
+  this->Attr.point = std::move(m.pointChannels);
+  this->Attr.cell = std::move(m.cellChannels);
+  this->Attr.ids = std::move(m.ids);
+  this->NextId = m.nextId;
+}
+
+bool MeshTracker::Remesh(const GridField& field, int iterations, Relaxation relaxation,
+  std::vector<char> active, const ParallelFor& parallelFor)
+{
+  SurfaceMesh m = this->Pack();
+  m.active = std::move(active);
+  const double iso = this->Opt.iso;
+  const ProjectionLimits limits = StepLimits(field, this->Opt.projection.iterations);
+  SurfaceCallbacks surface;
+  surface.project = [&](Vec3& x) {
+    Vec3 y = x;
+    const ProjectionResult r =
+      ProjectOntoLevelSet(field, iso, y, limits.iterations, limits.tolerance, limits.maxStep);
+    if (!ReachedSurface(r, field, iso, y))
+    {
+      return false;
+    }
+    x = y;
+    return true;
+  };
+  surface.normal = [&](const Vec3& x, Vec3& normal) {
+    Jet jet;
+    if (!field.Evaluate(x, 1, jet) || !(jet.g.squaredNorm() > 0.0) || !jet.g.allFinite())
+    {
+      return false;
+    }
+    normal = jet.g.normalized();
+    return true;
+  };
+  RemeshOptions options;
+  options.targetEdgeLength = this->TargetLength(field);
+  options.iterations = iterations;
+  options.relaxation = relaxation;
+  const RemeshCounts counts = surftrack::Remesh(m, options, surface, parallelFor);
+  this->Unpack(std::move(m)); // unchanged when the remesher refused the input
+  this->Change.splits += counts.splits;
+  this->Change.collapses += counts.collapses;
+  this->Change.flips += counts.flips;
+  return counts.splits + counts.collapses + counts.flips > 0;
+}
+
+bool MeshTracker::ChangeTopology(
+  const GridField& field, const ParallelFor& parallelFor, std::vector<char>& active)
+{
+  const std::int64_t firstNew = this->NextId;
+  TopologyOptions options;
+  options.iso = this->Opt.iso;
+  options.coverage = std::max(2.0, this->TargetLength(field) / field.MeanSpacing() + 1.0);
+  SurfaceMesh m = this->Pack();
+  const TopologyResult result =
+    surftrack::ChangeTopology(m, field, options, this->Contour, this->Search, parallelFor);
+  this->Unpack(std::move(m));
+  for (size_t i = 0; i < this->X.size(); ++i)
+  {
+    if (this->Attr.ids[i] >= firstNew)
+    {
+      this->Stat[i] = VertexStatus::Tracked; // on the field's contour
+    }
+  }
+  this->Change.topologyEvents += result.regions;
+  this->Change.detections = { { result.offSurface, result.uncovered } };
+  this->Change.globalReplacements += result.globalReplacements;
+  active = result.active;
+  return result.Changed();
+}
+}

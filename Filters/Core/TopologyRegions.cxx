@@ -1,0 +1,159 @@
+#include "TopologyRegions.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace surftrack
+{
+namespace topology
+{
+using Triangle = std::array<int, 3>;
+
+void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions& o,
+  const Blocks& blocks, const ParallelFor& parallelFor, std::vector<char>& marked,
+  TopologyResult& found)
+{
+  const double h = field.MeanSpacing();
+  const auto mark = [&](const Vec3& x) {
+    const long b = blocks.Block(x);
+    if (b >= 0)
+    {
+      marked[b] = 1;
+    }
+  };
+  // Triangles off the surface.
+  const size_t nf = m.triangles.size();
+  std::vector<char> off(nf, 0);
+  parallelFor(nf, [&](std::size_t begin, std::size_t end) {
+    Jet jet;
+    for (std::size_t f = begin; f < end; ++f)
+    {
+      const Triangle& t = m.triangles[f];
+      const Vec3 c = (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]) / 3.0;
+      if (!c.allFinite() || !field.Evaluate(c, 1, jet))
+      {
+        continue; // outside the grid: the grid's edge is not a disagreement
+      }
+      const double g = jet.g.norm();
+      off[f] =
+        !(g > 0.0) || !std::isfinite(jet.f) || std::abs(jet.f - o.iso) > o.offSurface * h * g;
+    }
+  });
+  for (size_t f = 0; f < nf; ++f)
+  {
+    if (off[f])
+    {
+      ++found.offSurface;
+      const Triangle& t = m.triangles[f];
+      mark((m.points[t[0]] + m.points[t[1]] + m.points[t[2]]) / 3.0);
+    }
+  }
+  // Cells the level set crosses with no vertex within `coverage` cells.
+  const std::array<int, 3>& nc = blocks.Cells;
+  const auto cell = [&](int i, int j, int k) {
+    return static_cast<std::size_t>(i) + static_cast<std::size_t>(nc[0]) * (j + nc[1] * k);
+  };
+  std::vector<char> occupied(static_cast<std::size_t>(nc[0]) * nc[1] * nc[2], 0);
+  const int r = static_cast<int>(std::ceil(o.coverage));
+  for (const Vec3& x : m.points)
+  {
+    std::array<int, 3> c;
+    if (!x.allFinite() || !blocks.Cell(x, c))
+    {
+      continue;
+    }
+    for (int k = std::max(0, c[2] - r); k <= std::min(nc[2] - 1, c[2] + r); ++k)
+      for (int j = std::max(0, c[1] - r); j <= std::min(nc[1] - 1, c[1] + r); ++j)
+        for (int i = std::max(0, c[0] - r); i <= std::min(nc[0] - 1, c[0] + r); ++i)
+          occupied[cell(i, j, k)] = 1;
+  }
+  const std::vector<double>& v = field.Values();
+  const auto& d = field.Dimensions();
+  std::vector<char> uncovered(occupied.size(), 0);
+  parallelFor(static_cast<std::size_t>(nc[2]), [&](std::size_t begin, std::size_t end) {
+    for (int k = static_cast<int>(begin); k < static_cast<int>(end); ++k)
+      for (int j = 0; j < nc[1]; ++j)
+        for (int i = 0; i < nc[0]; ++i)
+        {
+          if (occupied[cell(i, j, k)])
+          {
+            continue;
+          }
+          int below = 0, above = 0;
+          for (int corner = 0; corner < 8; ++corner)
+          {
+            const double value = v[static_cast<std::size_t>(i + (corner & 1)) +
+              static_cast<std::size_t>(d[0]) *
+                ((j + ((corner >> 1) & 1)) + static_cast<std::size_t>(d[1]) * (k + (corner >> 2)))];
+            below += value < o.iso;
+            above += value >= o.iso;
+          }
+          uncovered[cell(i, j, k)] = below > 0 && above > 0 && below + above == 8;
+        }
+  });
+  for (int k = 0; k < nc[2]; ++k)
+    for (int j = 0; j < nc[1]; ++j)
+      for (int i = 0; i < nc[0]; ++i)
+        if (uncovered[cell(i, j, k)])
+        {
+          ++found.uncovered;
+          marked[blocks.Index(i / blocks.Size, j / blocks.Size, k / blocks.Size)] = 1;
+        }
+}
+
+std::vector<char> Dilate(const std::vector<char>& marked, const Blocks& b)
+{
+  std::vector<char> out(marked.size(), 0);
+  for (int k = 0; k < b.N[2]; ++k)
+    for (int j = 0; j < b.N[1]; ++j)
+      for (int i = 0; i < b.N[0]; ++i)
+      {
+        if (!marked[b.Index(i, j, k)])
+        {
+          continue;
+        }
+        for (int z = std::max(0, k - 1); z <= std::min(b.N[2] - 1, k + 1); ++z)
+          for (int y = std::max(0, j - 1); y <= std::min(b.N[1] - 1, j + 1); ++y)
+            for (int x = std::max(0, i - 1); x <= std::min(b.N[0] - 1, i + 1); ++x)
+              out[b.Index(x, y, z)] = 1;
+      }
+  return out;
+}
+
+int Label(const std::vector<char>& region, const Blocks& b, std::vector<int>& label)
+{
+  label.assign(region.size(), -1);
+  int groups = 0;
+  std::vector<std::array<int, 3>> stack;
+  for (int k = 0; k < b.N[2]; ++k)
+    for (int j = 0; j < b.N[1]; ++j)
+      for (int i = 0; i < b.N[0]; ++i)
+      {
+        if (!region[b.Index(i, j, k)] || label[b.Index(i, j, k)] >= 0)
+        {
+          continue;
+        }
+        label[b.Index(i, j, k)] = groups;
+        stack.push_back({ { i, j, k } });
+        while (!stack.empty())
+        {
+          const std::array<int, 3> c = stack.back();
+          stack.pop_back();
+          for (int z = std::max(0, c[2] - 1); z <= std::min(b.N[2] - 1, c[2] + 1); ++z)
+            for (int y = std::max(0, c[1] - 1); y <= std::min(b.N[1] - 1, c[1] + 1); ++y)
+              for (int x = std::max(0, c[0] - 1); x <= std::min(b.N[0] - 1, c[0] + 1); ++x)
+              {
+                const std::size_t q = b.Index(x, y, z);
+                if (region[q] && label[q] < 0)
+                {
+                  label[q] = groups;
+                  stack.push_back({ { x, y, z } });
+                }
+              }
+        }
+        ++groups;
+      }
+  return groups;
+}
+}
+}

@@ -1,0 +1,79 @@
+// SurfaceTracking core, private to Topology.cxx: the grid cut into blocks, and where on them the
+// mesh and the field disagree (steps 1 and 2 of Topology.h).
+#ifndef SurfaceTracking_TopologyRegions_h
+#define SurfaceTracking_TopologyRegions_h
+
+#include "Topology.h"
+
+namespace surftrack
+{
+namespace topology
+{
+/// The grid's cells cut into blocks of size^3 cells.
+struct Blocks
+{
+  Blocks(const GridField& f, int size)
+    : Size(std::max(1, size))
+    , Origin(f.Origin())
+    , Spacing(f.Spacing())
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Cells[a] = f.Dimensions()[a] - 1;
+      this->N[a] = (this->Cells[a] + this->Size - 1) / this->Size;
+    }
+  }
+  std::size_t Count() const
+  {
+    return static_cast<std::size_t>(this->N[0]) * this->N[1] * this->N[2];
+  }
+  std::size_t Index(int i, int j, int k) const
+  {
+    return static_cast<std::size_t>(i) +
+      static_cast<std::size_t>(this->N[0]) * (j + this->N[1] * k);
+  }
+  // The cell holding x (clamped onto the grid's last cell); false outside the grid.
+  bool Cell(const Vec3& x, std::array<int, 3>& c) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      const double u = (x[a] - this->Origin[a]) / this->Spacing[a];
+      if (!(u >= 0.0 && u <= this->Cells[a]))
+      {
+        return false;
+      }
+      c[a] = std::min(static_cast<int>(u), this->Cells[a] - 1);
+    }
+    return true;
+  }
+  // The block holding x, or -1 outside the grid.
+  long Block(const Vec3& x) const
+  {
+    std::array<int, 3> c;
+    if (!this->Cell(x, c))
+    {
+      return -1;
+    }
+    return static_cast<long>(this->Index(c[0] / this->Size, c[1] / this->Size, c[2] / this->Size));
+  }
+
+  int Size;
+  Vec3 Origin, Spacing;
+  std::array<int, 3> Cells, N;
+};
+
+/// Marks the blocks where the mesh and the field disagree (step 1), counting what it found.
+void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions& o,
+  const Blocks& blocks, const ParallelFor& parallelFor, std::vector<char>& marked,
+  TopologyResult& found);
+
+/// The blocks marked or next to a marked one (26 neighbours).
+std::vector<char> Dilate(const std::vector<char>& marked, const Blocks& b);
+
+/// Connected groups (26-connected) of the region's blocks: a label per block (-1 outside) and
+/// the number of groups.
+int Label(const std::vector<char>& region, const Blocks& b, std::vector<int>& label);
+}
+}
+
+#endif

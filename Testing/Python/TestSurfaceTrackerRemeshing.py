@@ -1,0 +1,179 @@
+"""vtkSurfaceTracker with Remeshing and TopologyChange: every attribute carried through the filter,
+and the mesh following the field's topology.
+
+- Attributes (rotation scene, a quarter revolution): a linear function (double), labels (int),
+  texture coordinates (float, the TCoords role) and cell arrays come out in their own types and
+  roles; the linear function stays linear within the chord error, labels are never blended,
+  TrackedPointId is unique, the per-frame counts are there, and the material error (through
+  Displacement) stays small.
+- Off (the default): the input's points and cells, no TrackedPointId, no counts.
+- Two balls fusing and parting again, and a dumbbell pinching in two (Examples/experiments/
+  topology_scenes.py): at every third frame the mesh has the field's components, no
+  self-intersection, covers the field's contour and lies on it; labels (the ball at the start)
+  are back on their ball after the fuse and part.
+"""
+import os
+import sys
+import unittest
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkFloatArray, vtkIntArray
+
+from surfacetracking import vtkSurfaceMeshMeasures, vtkSurfaceTracker
+from tracking_test_utils import ScenePipeline
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..',
+                                'Examples', 'experiments'))
+import topology_scenes  # noqa: E402
+from topology_scenes import contour, field_source  # noqa: E402
+
+A = np.array([1.0, 2.0, -1.0])  # the painted linear function u = A . x + 0.5
+
+
+def painted(mesh):
+    """The mesh with u (double), label (int: the octant), uv (float TCoords), and cell arrays
+    region (int: the side of x = 0) and weight (double)."""
+    p = vtk_to_numpy(mesh.GetPoints().GetData()).astype(np.float64)
+    u = numpy_to_vtk(p @ A + 0.5, deep=1, array_type=vtkDoubleArray().GetDataType())
+    u.SetName('u')
+    label = vtkIntArray()
+    label.SetName('label')
+    for v in ((p[:, 0] > 0) + 2 * (p[:, 1] > 0) + 4 * (p[:, 2] > 0)).astype(int):
+        label.InsertNextValue(int(v))
+    uv = vtkFloatArray()
+    uv.SetName('uv')
+    uv.SetNumberOfComponents(2)
+    for x in p:
+        uv.InsertNextTuple2(x[0], x[1])
+    mesh.GetPointData().AddArray(u)
+    mesh.GetPointData().AddArray(label)
+    mesh.GetPointData().SetTCoords(uv)
+    tri = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    region = vtkIntArray()
+    region.SetName('region')
+    for c in p[tri].mean(1):
+        region.InsertNextValue(int(c[0] > 0))
+    weight = numpy_to_vtk(np.full(len(tri), 2.5), deep=1)
+    weight.SetName('weight')
+    mesh.GetCellData().AddArray(region)
+    mesh.GetCellData().AddArray(weight)
+    return mesh
+
+
+class Remeshing(unittest.TestCase):
+    def test_off_by_default_keeps_the_mesh(self):
+        pipe = ScenePipeline(grid=40, frames=60, revolutions=0.1)
+        self.assertFalse(pipe.tracker.GetRemeshing())
+        pipe.tracker.UpdateTimeStep(0.0)
+        n = pipe.tracker.GetOutput().GetNumberOfPoints()
+        pipe.tracker.UpdateTimeStep(0.1)
+        out = pipe.tracker.GetOutput()
+        self.assertEqual(out.GetNumberOfPoints(), n)
+        self.assertIsNone(out.GetPointData().GetArray('TrackedPointId'))
+        self.assertIsNone(out.GetFieldData().GetArray('RemeshSplits'))
+
+    def test_attributes_carried(self):
+        pipe = ScenePipeline(grid=48, frames=60, revolutions=0.25)
+        pipe.field.UpdateTimeStep(0.0)
+        surface = painted(contour(pipe.field.GetOutput()))
+        tr = pipe.tracker
+        tr.SetSurfaceData(surface)
+        tr.SetRemeshing(True)
+        h = pipe.spacing
+        tr.UpdateTimeStep(0.0)
+        start = tr.GetOutput()
+        q = [0.0] * 5
+        vtkSurfaceMeshMeasures.MeasureQuality(start, q)
+        self.assertGreaterEqual(q[1], 20.0, 'min-angle 1st percentile of the remeshed start')
+        self.assertLessEqual(q[4] / q[2], 4.0, 'edge p99/p1 of the remeshed start')
+        for t in (0.0, 0.25):
+            tr.UpdateTimeStep(t)
+            out = tr.GetOutput()
+            pd, cd = out.GetPointData(), out.GetCellData()
+            self.assertNotEqual(out.GetNumberOfPoints(), surface.GetNumberOfPoints())
+            self.assertEqual(pd.GetArray('label').GetDataType(), vtkIntArray().GetDataType())
+            self.assertEqual(pd.GetArray('u').GetDataType(), vtkDoubleArray().GetDataType())
+            self.assertIsNotNone(pd.GetTCoords())
+            self.assertEqual(pd.GetTCoords().GetName(), 'uv')
+            self.assertEqual(pd.GetTCoords().GetDataType(), vtkFloatArray().GetDataType())
+            labels = vtk_to_numpy(pd.GetArray('label'))
+            self.assertTrue(set(np.unique(labels)) <= set(range(8)), 'labels never blended')
+            region = vtk_to_numpy(cd.GetArray('region'))
+            self.assertEqual(len(region), out.GetNumberOfCells())
+            self.assertTrue(set(np.unique(region)) <= {0, 1})
+            np.testing.assert_allclose(vtk_to_numpy(cd.GetArray('weight')), 2.5)
+            ids = vtk_to_numpy(pd.GetArray('TrackedPointId'))
+            self.assertEqual(len(np.unique(ids)), len(ids))
+            x = vtk_to_numpy(out.GetPoints().GetData())
+            x0 = x - vtk_to_numpy(pd.GetArray('Displacement'))  # the material's start position
+            u = vtk_to_numpy(pd.GetArray('u'))
+            uv = vtk_to_numpy(pd.GetTCoords())
+            if t == 0.0:
+                # Interpolated on chords, then moved onto the sphere-like blob: the chord error.
+                self.assertLess(np.abs(u - (x @ A + 0.5)).max(), 0.15 * h * np.linalg.norm(A))
+            # Everything rides with the material: u and uv against the carried start position.
+            self.assertLess(np.abs(u - (x0 @ A + 0.5)).max(), 1e-9)
+            self.assertLess(np.abs(uv - x0[:, :2]).max(), 1e-5)
+            counts = vtk_to_numpy(out.GetFieldData().GetArray('RemeshSplits'))
+            self.assertEqual(len(counts), int(round(t * 60)) + 1)
+        error = np.linalg.norm(x - pipe.exact(0.25, x0), axis=1).mean()
+        self.assertLess(error, 0.05, 'mean material error after a quarter revolution (sigma 1)')
+
+    def track_topology(self, name, grid=40):
+        scene = topology_scenes.make_scene(name)
+        src, h = field_source(scene, grid)
+        src.UpdateTimeStep(scene.t0)
+        surface = contour(src.GetOutputDataObject(0))
+        ball = vtkIntArray()
+        ball.SetName('ball')
+        for x in vtk_to_numpy(surface.GetPoints().GetData()):
+            ball.InsertNextValue(int(x[0] > 0))
+        surface.GetPointData().AddArray(ball)
+        tr = vtkSurfaceTracker()
+        tr.SetInputConnection(src.GetOutputPort())
+        tr.SetSurfaceData(surface)
+        tr.SetStartTime(scene.t0)
+        tr.SetRemeshing(True)
+        tr.SetTopologyChange(True)
+        components = []
+        for k, t in enumerate(scene.times()):
+            tr.UpdateTimeStep(t)
+            if k % 3 and k != len(scene.times()) - 1:
+                continue
+            out = tr.GetOutput()
+            src.UpdateTimeStep(t)
+            fresh = contour(src.GetOutputDataObject(0))
+            mine = vtkSurfaceMeshMeasures.CountComponents(out)
+            components.append(mine)
+            self.assertEqual(mine, vtkSurfaceMeshMeasures.CountComponents(fresh), f't = {t}')
+            self.assertEqual(vtkSurfaceMeshMeasures.CountSelfIntersections(out, 2.0 * h), 0,
+                             f'self-intersections at t = {t}')
+            d = vtkDoubleArray()
+            vtkSurfaceMeshMeasures.Distances(fresh, out, d)
+            self.assertGreaterEqual(np.mean(vtk_to_numpy(d) <= h), 0.995, f'coverage, t = {t}')
+            vtkSurfaceMeshMeasures.Distances(out, fresh, d)
+            self.assertLessEqual(np.mean(vtk_to_numpy(d) > h), 0.005, f'vertices off, t = {t}')
+        out = tr.GetOutput()
+        self.assertEqual(vtk_to_numpy(out.GetFieldData().GetArray('TopologyFallbacks')).sum(), 0)
+        return out, components
+
+    def test_fuse_and_part(self):
+        out, components = self.track_topology('merge')
+        self.assertEqual(components[0], 2)
+        self.assertIn(1, components, 'the balls fuse')
+        self.assertEqual(components[-1], 2, 'and part again')
+        self.assertGreaterEqual(
+            vtk_to_numpy(out.GetFieldData().GetArray('TopologyEvents')).sum(), 2)
+        x = vtk_to_numpy(out.GetPoints().GetData())
+        ball = vtk_to_numpy(out.GetPointData().GetArray('ball'))
+        self.assertGreaterEqual(np.mean(ball == (x[:, 0] > 0)), 0.95, 'labels on their ball')
+
+    def test_dumbbell_pinches(self):
+        _, components = self.track_topology('pinch')
+        self.assertEqual(components[0], 1)
+        self.assertEqual(components[-1], 2, 'the neck pinches in two')
+
+
+if __name__ == '__main__':
+    unittest.main()
