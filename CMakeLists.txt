@@ -24,7 +24,7 @@ endif ()
 
 set(surfacetracking_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
-  FiltersCore FiltersGeneral ImagingCore IOXML IOImage IOLegacy
+  FiltersCore FiltersGeneral ImagingCore IOXML IOImage IOLegacy ParallelCore
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingUI InteractionStyle
   TestingRendering)
 option(SURFACETRACKING_WRAP_PYTHON "Build the surfacetracking Python package" ON)

@@ -32,11 +32,13 @@ vtk_module_add_module(SurfaceTracking::Filters
     SurfaceTrackerAdapter.cxx
     SurfaceTrackerInput.cxx
     SurfaceTrackerOutput.cxx
+    SurfaceTrackerParallel.cxx
     SurfaceTrackerRemeshing.cxx
   PRIVATE_HEADERS
     SurfaceTrackerAdapter.h
     SurfaceTrackerInput.h
     SurfaceTrackerOutput.h
+    SurfaceTrackerParallel.h
     SurfaceTrackerRemeshing.h)
 vtk_module_sources(SurfaceTracking::Filters PRIVATE $<TARGET_OBJECTS:SurfaceTrackingCore>)
 vtk_module_include(SurfaceTracking::Filters PRIVATE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Core>")

@@ -10,8 +10,10 @@
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkTriangleFilter.h"
+#include "vtkTypeInt64Array.h"
 
 #include <algorithm>
 #include <cmath>
@@ -114,9 +116,71 @@ vtkSmartPointer<vtkPolyData> Triangulated(vtkPolyData* surface, std::vector<std:
   return tri->GetOutput();
 }
 
-// The contour of the field at iso, without the triangles that touch non-finite values.
-vtkSmartPointer<vtkPolyData> Contour(
-  vtkImageData* image, vtkDataArray* scalars, double iso, std::vector<std::string>& warnings)
+// The point array that carries each contour point's grid-edge key through the clean-up.
+const char* const EdgeKeyName = "SurfaceTrackerEdgeKey";
+
+// The keys of the grid edges a Flying Edges contour of `field` (a window of the whole grid)
+// crosses, in the order of its points: voxel rows (k, j), then the edge axis, then i; an edge is
+// crossed when exactly one end has f >= iso (Flying Edges' rule). key = ((k ny + j) 3 + axis) nx
+// + i in whole-grid indices. Each key is checked against its point (on the edge, between its
+// ends); false when the points are not these edges.
+bool EdgeKeys(const GridField& field, double iso, vtkPoints* points, vtkTypeInt64Array* keys)
+{
+  const auto& whole = field.Dimensions();
+  const auto& b = field.WindowBegin();
+  const auto& w = field.WindowDimensions();
+  const std::vector<double>& f = field.Values();
+  auto at = [&](int i, int j, int k) {
+    return f[(static_cast<size_t>(k) * w[1] + j) * w[0] + i] >= iso;
+  };
+  const vtkIdType n = points->GetNumberOfPoints();
+  keys->SetNumberOfTuples(n);
+  vtkIdType next = 0;
+  const Vec3 h = field.Spacing();
+  for (int k = 0; k < w[2]; ++k)
+  {
+    for (int j = 0; j < w[1]; ++j)
+    {
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        for (int i = 0; i < w[0]; ++i)
+        {
+          int q[3] = { i, j, k };
+          ++q[axis];
+          if (q[0] >= w[0] || q[1] >= w[1] || q[2] >= w[2] || at(i, j, k) == at(q[0], q[1], q[2]))
+          {
+            continue;
+          }
+          if (next == n)
+          {
+            return false;
+          }
+          // The point must lie on this edge (to a tenth of a cell across, within it along).
+          double p[3];
+          points->GetPoint(next, p);
+          const int g[3] = { b[0] + i, b[1] + j, b[2] + k };
+          for (int a = 0; a < 3 && std::isfinite(p[0] + p[1] + p[2]); ++a)
+          {
+            const double u = (p[a] - field.Origin()[a]) / h[a] - g[a];
+            const bool ok = a == axis ? (u > -0.1 && u < 1.1) : std::abs(u) < 0.1;
+            if (!ok)
+            {
+              return false;
+            }
+          }
+          const long long row = static_cast<long long>(g[2]) * whole[1] + g[1];
+          keys->SetValue(next++, (row * 3 + axis) * whole[0] + g[0]);
+        }
+      }
+    }
+  }
+  return next == n;
+}
+
+// The contour of the field at iso, without the triangles that touch non-finite values; with a
+// window of the whole grid, each point carries its edge key (null when they do not match).
+vtkSmartPointer<vtkPolyData> Contour(vtkImageData* image, vtkDataArray* scalars, double iso,
+  std::vector<std::string>& warnings, const GridField* field = nullptr)
 {
   vtkNew<vtkImageData> copy;
   copy->ShallowCopy(image);
@@ -129,6 +193,16 @@ vtkSmartPointer<vtkPolyData> Contour(
   contour->ComputeGradientsOff();
   contour->ComputeScalarsOff();
   contour->Update();
+  if (field)
+  {
+    vtkNew<vtkTypeInt64Array> keys;
+    keys->SetName(EdgeKeyName);
+    if (!EdgeKeys(*field, iso, contour->GetOutput()->GetPoints(), keys))
+    {
+      return nullptr;
+    }
+    contour->GetOutput()->GetPointData()->AddArray(keys);
+  }
   vtkSmartPointer<vtkPolyData> mesh = WithoutNonFinitePoints(contour->GetOutput());
   if (mesh->GetNumberOfPoints() != contour->GetOutput()->GetNumberOfPoints())
   {
@@ -141,6 +215,13 @@ vtkSmartPointer<vtkPolyData> Contour(
 
 bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
   std::vector<std::array<int, 3>>& triangles, vtkIdType& dropped)
+{
+  std::vector<long long> cells;
+  return TriangleMesh(mesh, points, triangles, cells, dropped);
+}
+
+bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
+  std::vector<std::array<int, 3>>& triangles, std::vector<long long>& cells, vtkIdType& dropped)
 {
   const vtkIdType np = mesh->GetNumberOfPoints();
   points.resize(np);
@@ -155,8 +236,11 @@ bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
   vtkIdType npts;
   const vtkIdType* ids;
   dropped = 0;
+  cells.clear();
+  long long cell = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines() - 1;
   for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
   {
+    ++cell;
     if (npts != 3)
     {
       continue;
@@ -168,12 +252,13 @@ bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
     }
     triangles.push_back(
       { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) });
+    cells.push_back(cell);
   }
   return !triangles.empty();
 }
 
-GridField FrameField(
-  vtkImageData* image, vtkDataArray* scalars, std::string& error, vtkIdType& nonFinite)
+GridField FrameField(vtkImageData* image, vtkDataArray* scalars, std::string& error,
+  vtkIdType& nonFinite, const int* wholeExtent)
 {
   nonFinite = 0;
   if (!image || !scalars)
@@ -222,15 +307,31 @@ GridField FrameField(
   image->GetOrigin(origin);
   image->GetSpacing(spacing);
   const int* ext = image->GetExtent();
-  Vec3 o(origin[0] + ext[0] * spacing[0], origin[1] + ext[2] * spacing[1],
-    origin[2] + ext[4] * spacing[2]);
+  const int* whole = wholeExtent ? wholeExtent : ext;
+  Vec3 o(origin[0] + whole[0] * spacing[0], origin[1] + whole[2] * spacing[1],
+    origin[2] + whole[4] * spacing[2]);
   if (!(spacing[0] > 0 && spacing[1] > 0 && spacing[2] > 0))
   {
     error = "the field grid needs positive spacing";
     return {};
   }
-  return GridField(
-    { dims[0], dims[1], dims[2] }, o, Vec3(spacing[0], spacing[1], spacing[2]), std::move(values));
+  const Vec3 h(spacing[0], spacing[1], spacing[2]);
+  if (!wholeExtent)
+  {
+    return GridField({ dims[0], dims[1], dims[2] }, o, h, std::move(values));
+  }
+  std::array<int, 3> wholeDims, begin;
+  for (int a = 0; a < 3; ++a)
+  {
+    wholeDims[a] = whole[2 * a + 1] - whole[2 * a] + 1;
+    begin[a] = ext[2 * a] - whole[2 * a];
+    if (begin[a] < 0 || begin[a] + dims[a] > wholeDims[a])
+    {
+      error = "the field's piece lies outside its whole extent";
+      return {};
+    }
+  }
+  return GridField(wholeDims, o, h, begin, { dims[0], dims[1], dims[2] }, std::move(values));
 }
 
 std::string MissingArray(vtkImageData* image, const char* name)
@@ -265,8 +366,8 @@ std::string OutsideGridWarning(vtkImageData* image, std::size_t outside, std::si
   return s.str();
 }
 
-InitialMesh MakeInitialMesh(
-  vtkPolyData* surface, vtkImageData* image, vtkDataArray* scalars, double iso)
+InitialMesh MakeInitialMesh(vtkPolyData* surface, vtkImageData* image, vtkDataArray* scalars,
+  double iso, const GridField* field)
 {
   InitialMesh m;
   if (surface && (surface->GetNumberOfPoints() == 0 || surface->GetNumberOfCells() == 0))
@@ -275,9 +376,16 @@ InitialMesh MakeInitialMesh(
     return m;
   }
   vtkSmartPointer<vtkPolyData> mesh =
-    surface ? Triangulated(surface, m.warnings) : Contour(image, scalars, iso, m.warnings);
+    surface ? Triangulated(surface, m.warnings) : Contour(image, scalars, iso, m.warnings, field);
+  if (field && !surface && !mesh)
+  {
+    m.warnings.emplace_back("the contour's points do not lie on the crossed grid edges in Flying "
+                            "Edges' order: distributed tracking cannot number them");
+    m.unnumbered = true;
+    return m;
+  }
   vtkIdType dropped = 0;
-  const bool hasTriangles = TriangleMesh(mesh, m.points, m.triangles, dropped);
+  const bool hasTriangles = TriangleMesh(mesh, m.points, m.triangles, m.cells, dropped);
   if (dropped > 0)
   {
     m.warnings.push_back(std::to_string(dropped) +
@@ -293,6 +401,20 @@ InitialMesh MakeInitialMesh(
     return m;
   }
   m.mesh = mesh;
+  if (field)
+  {
+    vtkDataArray* keys = mesh->GetPointData()->GetArray(EdgeKeyName);
+    m.ids.resize(m.points.size());
+    for (size_t i = 0; i < m.points.size(); ++i)
+    {
+      m.ids[i] = keys ? static_cast<long long>(keys->GetComponent(static_cast<vtkIdType>(i), 0))
+                      : static_cast<long long>(i);
+    }
+    if (keys)
+    {
+      mesh->GetPointData()->RemoveArray(EdgeKeyName);
+    }
+  }
   const auto nonFinite =
     std::count_if(m.points.begin(), m.points.end(), [](const Vec3& x) { return !x.allFinite(); });
   if (nonFinite > 0)

@@ -1,5 +1,7 @@
 #include "vtkMetaballField.h"
 
+#include "SurfaceTrackerParallel.h"
+
 #include "vtkArrayDispatch.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
@@ -485,6 +487,20 @@ int vtkMetaballField::RequestInformation(
   outInfo->Set(vtkDataObject::ORIGIN(), this->Internal->Origin, 3);
   outInfo->Set(vtkDataObject::SPACING(), this->Internal->Spacing, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_DOUBLE, 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMetaballField::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Any particle may reach the extent asked for (a piece of the grid, in a distributed run): the
+  // field of any extent needs every particle, not the piece of the particles the pipeline would
+  // otherwise pass on.
+  if (vtkInformation* inInfo = inputVector[0]->GetInformationObject(0))
+  {
+    surftrack::adapter::WholeRequest(inInfo);
+  }
   return 1;
 }
 

@@ -18,6 +18,7 @@
 #include "SurfaceTrackerAdapter.h"
 #include "SurfaceTrackerInput.h"
 #include "SurfaceTrackerOutput.h"
+#include "SurfaceTrackerParallel.h"
 #include "SurfaceTrackerRemeshing.h"
 
 #include <algorithm>
@@ -29,7 +30,10 @@ namespace
 {
 using surftrack::GridField;
 using surftrack::Vec3;
+using surftrack::adapter::AnyProcess;
 using surftrack::adapter::SMPFor;
+using surftrack::adapter::StampOutput;
+using surftrack::adapter::WholeRequest;
 
 // The public enums are the core's.
 template <typename Core>
@@ -68,52 +72,6 @@ vtkMTimeType UpstreamMTime(vtkAlgorithm* alg)
   }
   return m;
 }
-
-// Asks an input for all of its data: piece 0 of 1 without ghost levels and, for structured data,
-// the whole extent.
-void WholeRequest(vtkInformation* info)
-{
-  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
-  if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-  {
-    info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-  }
-}
-
-// Why an image is not the whole grid, as a message (empty when it covers the whole extent, or
-// when the pipeline gives no whole extent to compare with).
-std::string MissingExtent(vtkImageData* image, vtkInformation* info)
-{
-  if (!image || !info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-  {
-    return {};
-  }
-  const int* whole = info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT());
-  const int* ext = image->GetExtent();
-  bool covers = true;
-  for (int a = 0; a < 3; ++a)
-  {
-    covers = covers && ext[2 * a] <= whole[2 * a] && ext[2 * a + 1] >= whole[2 * a + 1];
-  }
-  if (covers)
-  {
-    return {};
-  }
-  std::string message = "the field input is a piece of the grid (extent";
-  for (int k = 0; k < 6; ++k)
-  {
-    message += " " + std::to_string(ext[k]);
-  }
-  message += " of the whole extent";
-  for (int k = 0; k < 6; ++k)
-  {
-    message += " " + std::to_string(whole[k]);
-  }
-  return message + "): the tracker needs the whole grid, and its upstream did not give it";
-}
 }
 
 struct vtkSurfaceTracker::Internals
@@ -137,7 +95,13 @@ struct vtkSurfaceTracker::Internals
   int Piece = 0;
   int NumberOfPieces = 1;
   int WarnedPieces = 1; // the number of pieces the gathering was last reported for
-  bool EmptyPiece() const { return this->NumberOfPieces > 1 && this->Piece != 0; }
+  // A distributed request: one process per piece, each tracks the vertices in its piece.
+  vtkMultiProcessController* Controller = nullptr;
+  std::unique_ptr<surftrack::adapter::DistributedRun> Run; // its state (null: not distributed)
+  bool EmptyPiece() const
+  {
+    return this->NumberOfPieces > 1 && this->Piece != 0 && !this->Controller;
+  }
   // Remeshing: how the input's arrays ride in the core, and what changed at each tracked frame.
   surftrack::adapter::CarriedArrays Carried;
   std::vector<surftrack::MeshChanges> Changes;
@@ -197,7 +161,10 @@ void vtkSurfaceTracker::ResetCache()
 
 double vtkSurfaceTracker::GetLengthScale() const
 {
-  return this->CachedIndex < 0 ? 0.0 : this->Internal->Tracker.LengthScale();
+  const Internals& in = *this->Internal;
+  return this->CachedIndex < 0 ? 0.0
+    : in.Run                   ? in.Run->Tracker().LengthScale()
+                               : in.Tracker.LengthScale();
 }
 
 //------------------------------------------------------------------------------
@@ -213,6 +180,16 @@ int vtkSurfaceTracker::FillInputPortInformation(int port, vtkInformation* info)
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
   return 1;
+}
+
+bool vtkSurfaceTracker::GetDistributed() const
+{
+  return static_cast<bool>(this->Internal->Run);
+}
+
+long long vtkSurfaceTracker::GetSentBytes() const
+{
+  return this->Internal->Run ? this->Internal->Run->SentBytes() : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -272,6 +249,15 @@ int vtkSurfaceTracker::RequestUpdateExtent(
     in.Piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
       ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
       : 0;
+    // Remeshing and topology change are not distributed (a split, collapse or flip near a piece
+    // boundary needs an agreed order): those runs gather.
+    in.Controller = this->Remeshing || this->TopologyChange
+      ? nullptr
+      : surftrack::adapter::PieceController(in.Piece, in.NumberOfPieces);
+    if (static_cast<bool>(in.Controller) != static_cast<bool>(in.Run))
+    {
+      this->CachedIndex = -1; // distributed and not keep different states
+    }
   }
   // Every piece asks for the whole surface (the other pieces only for its arrays, so that their
   // empty outputs have the same arrays as piece 0's).
@@ -290,9 +276,8 @@ int vtkSurfaceTracker::RequestUpdateExtent(
     }
     return 1;
   }
-  // The tracker needs the whole grid: piece 0 of 1, no ghosts (readers split by pieces, image
-  // algorithms by extent).
-  WholeRequest(inInfo);
+  // The whole grid (piece 0 of 1, no ghosts), or this process's piece with ghost levels.
+  surftrack::adapter::FieldRequest(inInfo, in.Controller ? in.Piece : -1, in.NumberOfPieces);
 
   if (!in.Continuing)
   {
@@ -347,20 +332,6 @@ int vtkSurfaceTracker::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-// The output's time: the requested one.
-void SetDataTime(vtkPolyData* output, vtkInformation* outInfo)
-{
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-  {
-    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(),
-      outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
-  }
-}
-}
-
-//------------------------------------------------------------------------------
 int vtkSurfaceTracker::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -388,14 +359,16 @@ int vtkSurfaceTracker::RequestData(
     // Piece 0 tracks the whole mesh (the warning is its); this piece is empty, with its arrays.
     surftrack::adapter::EmptyOutput(output, surface);
     finish();
-    SetDataTime(output, outputVector->GetInformationObject(0));
+    StampOutput(output, outputVector->GetInformationObject(0), nullptr);
     return 1;
   }
   if (!std::isfinite(this->IsoValue))
   {
     return fail("the iso value is not finite");
   }
-  const std::string partial = MissingExtent(image, inputVector[0]->GetInformationObject(0));
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  const std::string partial =
+    in.Controller ? std::string() : surftrack::adapter::MissingExtent(image, inInfo);
   if (!partial.empty())
   {
     return fail(partial);
@@ -414,10 +387,24 @@ int vtkSurfaceTracker::RequestData(
   }
   std::string error;
   vtkIdType nonFinite = 0;
-  in.Next = surftrack::adapter::FrameField(image, scalars, error, nonFinite);
+  const int* whole = in.Controller && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())
+    ? inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())
+    : nullptr;
+  in.Next = surftrack::adapter::FrameField(image, scalars, error, nonFinite, whole);
+  if (in.Controller && AnyProcess(in.Controller, in.Next.Empty() || !whole))
+  {
+    // Every process stops together.
+    return fail(error.empty() ? "distributed tracking: another process's piece of the field is "
+                                "unusable (see its error)"
+                              : error);
+  }
   if (in.Next.Empty())
   {
     return fail(error.empty() ? "no field input" : error);
+  }
+  if (in.Run)
+  {
+    in.Next.SetMissCounter(in.Run->MissCounter());
   }
   if (nonFinite > 0)
   {
@@ -431,7 +418,7 @@ int vtkSurfaceTracker::RequestData(
     if (!this->StartTracking(image, scalars, surface))
     {
       finish();
-      surftrack::adapter::EmptyOutput(output, surface);
+      surftrack::adapter::EmptyOutput(output, surface, static_cast<bool>(in.Run));
       return 1;
     }
   }
@@ -442,19 +429,24 @@ int vtkSurfaceTracker::RequestData(
 
   const int total = std::max(1, in.TargetIndex - in.StartIndex);
   this->UpdateProgress(static_cast<double>(this->CachedIndex - in.StartIndex) / total);
-  if (this->CachedIndex < in.TargetIndex && !in.Stopped && !this->GetAbortExecute())
+  const bool abort = in.Controller ? AnyProcess(in.Controller, this->GetAbortExecute() != 0)
+                                   : this->GetAbortExecute() != 0;
+  if (this->CachedIndex < in.TargetIndex && !in.Stopped && !abort)
   {
     in.Continuing = true;
     request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
     return 1;
   }
   finish();
-  if (in.NumberOfPieces > 1 && in.WarnedPieces != in.NumberOfPieces)
+  if (in.NumberOfPieces > 1 && !in.Controller && in.WarnedPieces != in.NumberOfPieces)
   {
     // Said once per tracking run and number of pieces.
     vtkWarningMacro(<< "the output is asked for in " << in.NumberOfPieces
-                    << " pieces, and distributed tracking does not support this configuration: "
-                       "piece 0 reads the whole field and tracks the whole mesh, the other "
+                    << " pieces, and distributed tracking does not support this configuration"
+                    << (this->Remeshing || this->TopologyChange
+                           ? " (remeshing and topology change are not distributed)"
+                           : "")
+                    << ": piece 0 reads the whole field and tracks the whole mesh, the other "
                        "pieces are empty (docs/PARALLEL.md)");
     in.WarnedPieces = in.NumberOfPieces;
   }
@@ -468,6 +460,11 @@ bool vtkSurfaceTracker::StartTracking(
 {
   // The initial mesh, projected onto the surface of the start frame.
   Internals& in = *this->Internal;
+  in.Run.reset();
+  if (in.Controller)
+  {
+    return this->StartDistributed(image, scalars, surface);
+  }
   surftrack::adapter::InitialMesh initial =
     surftrack::adapter::MakeInitialMesh(surface, image, scalars, this->IsoValue);
   for (const std::string& warning : initial.warnings)
@@ -519,16 +516,48 @@ bool vtkSurfaceTracker::StartTracking(
   {
     vtkWarningMacro(<< surftrack::adapter::OutsideGridWarning(image, outside, status.size()));
   }
+  this->Started();
+  return true;
+}
+
+bool vtkSurfaceTracker::StartDistributed(
+  vtkImageData* image, vtkDataArray* scalars, vtkPolyData* surface)
+{
+  // Every process: its piece of the mesh, with the serial run's numbers (docs/PARALLEL.md).
+  Internals& in = *this->Internal;
+  in.Run.reset(new surftrack::adapter::DistributedRun(in.Controller, in.Next));
+  in.Structure = vtkSmartPointer<vtkPolyData>::New();
+  std::vector<std::string> warnings;
+  std::string error;
+  const bool started = in.Run->Start(image, scalars, in.Next, surface,
+    surftrack::adapter::MakeOptions(this), warnings, in.Structure, error);
+  if (!error.empty())
+  {
+    vtkErrorMacro(<< "distributed tracking: " << error);
+  }
+  for (const std::string& warning : warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
+  if (started)
+  {
+    this->Started();
+  }
+  return started;
+}
+
+void vtkSurfaceTracker::Started()
+{
+  Internals& in = *this->Internal;
   in.Frame = std::move(in.Next);
   in.Stopped = false;
   this->CachedIndex = in.RequestedIndex;
   in.TrackedTime = in.TimeOf(this->CachedIndex);
-  if (in.TimeSteps.size() < 2)
+  if (in.TimeSteps.size() < 2 && in.Piece == 0)
   {
     vtkWarningMacro("the field has a single time step: the output is the initial mesh");
   }
   in.WarnedPieces = 1;
-  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -554,8 +583,19 @@ void vtkSurfaceTracker::AdvanceTracking()
     in.Stopped = true;
     return;
   }
-  in.Tracker.Step(in.Frame, in.Next, dt, SMPFor);
-  in.Changes.push_back(in.Tracker.Changes());
+  if (in.Run)
+  {
+    const std::string report = in.Run->Step(in.Frame, in.Next, dt, in.TimeOf(in.RequestedIndex));
+    if (!report.empty() && in.Piece == 0)
+    {
+      vtkWarningMacro(<< report);
+    }
+  }
+  else
+  {
+    in.Tracker.Step(in.Frame, in.Next, dt, SMPFor);
+    in.Changes.push_back(in.Tracker.Changes());
+  }
   in.Frame = std::move(in.Next);
   this->CachedIndex = in.RequestedIndex;
   in.TrackedTime = in.TimeOf(this->CachedIndex);
@@ -566,6 +606,12 @@ void vtkSurfaceTracker::FillOutput(vtkPolyData* output, vtkInformation* outInfo)
 {
   // The initial structure and arrays, at the tracked positions, with the tracker's arrays.
   Internals& in = *this->Internal;
+  if (in.Run)
+  {
+    in.Run->FillOutput(output, in.Frame, in.Structure); // this piece, with the ghosts it uses
+    StampOutput(output, outInfo, &in.TrackedTime);
+    return;
+  }
   const surftrack::MeshTracker& tracker = in.Tracker;
   const auto& X = tracker.Points();
   // Once the mesh changed (remeshing, topology change): the core's mesh and arrays; until then
@@ -587,16 +633,12 @@ void vtkSurfaceTracker::FillOutput(vtkPolyData* output, vtkInformation* outInfo)
 
   surftrack::adapter::AddTrackerArrays(output, tracker, in.Frame, inputPoints);
 
-  vtkNew<vtkDoubleArray> tracked;
-  tracked->SetName("TrackedTime");
-  tracked->InsertNextValue(in.TrackedTime);
-  output->GetFieldData()->AddArray(tracked);
+  surftrack::adapter::StampOutput(output, outInfo, &in.TrackedTime);
   const surftrack::RemeshingOptions& changing = tracker.Options().remeshing;
   if (changing.enabled || changing.topologyChange)
   {
     surftrack::adapter::AddChangeArrays(tracker, in.Changes, output);
   }
-  SetDataTime(output, outInfo);
 }
 
 //------------------------------------------------------------------------------

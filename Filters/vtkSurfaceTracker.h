@@ -292,6 +292,12 @@ public:
   /// surface (0 before the first update).
   double GetLengthScale() const;
 
+  /// Whether the last tracking run was distributed (one piece per MPI process, each tracking the
+  /// vertices in its piece: docs/PARALLEL.md), and the bytes this process has sent to its
+  /// neighbouring processes since it started (0 when not distributed).
+  bool GetDistributed() const;
+  long long GetSentBytes() const;
+
   /// Frame the mesh is at now (index into the input's TIME_STEPS), or -1 before the first update.
   int GetCachedTimeIndex() const { return this->CachedIndex; }
 
@@ -332,6 +338,8 @@ private:
   // The parts of RequestData, on the frame of this pass: start tracking on it (false: nothing to
   // track), step to it, and write the output.
   bool StartTracking(vtkImageData* image, vtkDataArray* scalars, vtkPolyData* surface);
+  bool StartDistributed(vtkImageData* image, vtkDataArray* scalars, vtkPolyData* surface);
+  void Started();
   void AdvanceTracking();
   void FillOutput(vtkPolyData* output, vtkInformation* outInfo);
 

@@ -443,6 +443,10 @@ void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
   TrackerState s;
   this->T.ExportState(s);
   this->Stuck += this->P->Migrate(s);
+  // The new ghosts' entries: the next step reads ghost positions before its first exchange (the
+  // mesh normals of the searches).
+  this->P->Sync({ Entries(s.X), Entries(s.V), Entries(s.Res), Entries(s.Det), Entries(s.FairDisp),
+    Entries(s.Stat) });
   this->T.ImportState(
     std::move(s), this->P->LocalTriangles(), this->Opt, this->Length, this->P->MakeDistribution());
 }

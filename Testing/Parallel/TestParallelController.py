@@ -2,7 +2,9 @@
 global controller is ParaView's vtkMPIController): on each rank a vtkSurfaceTracker on ParaView's
 PVD reader class asks for its piece (UpdateTimeStep(t, rank, N, 0)); the pieces are sent to rank 0
 through the controller, which compares their union with a serial run of its own (piece 0 of 1):
-the same number of points, every point within 1e-9, every point array equal.
+the same number of points, every point within 1e-9, every point array equal; every rank checks
+that it tracked distributed (not gathered), and that with topology change on the rotation
+gathers onto piece 0 instead.
 
 Usage: mpirun -np N pvbatch --symmetric TestParallelController.py SCENE [SCENE ...]"""
 import os
@@ -27,19 +29,32 @@ failures = []
 
 for name in sys.argv[1:]:
     folder = os.path.join(base, 'parallel-controller-%s-np%d' % (name, ranks))
-    if rank == 0:
+    if rank == 0 and name != pu.FLUID:
         pu.write_series(name, folder)
     controller.Barrier()  # the series is written before any rank reads it
-    pvd = os.path.join(folder, 'field.pvd')
+    pvd = pu.fluid_series() if name == pu.FLUID else os.path.join(folder, 'field.pvd')
     reader = vtkPVDReader()
     reader.SetFileName(pvd)
     reader.UpdateInformation()
     times = list(reader.GetOutputInformation(0).Get(SDDP.TIME_STEPS()))
     tracker = vtkSurfaceTracker()
-    tracker.SetInputConnection(reader.GetOutputPort())
+    field = pu.field_of(reader, pvd)  # kept alive while the tracker runs
+    tracker.SetInputConnection(field.GetOutputPort())
     tracker.UpdateTimeStep(times[-1], rank, ranks, 0)
+    if not tracker.GetDistributed():
+        failures.append('%s: rank %d did not track distributed' % (name, rank))
     piece = vtkPolyData()
     piece.DeepCopy(tracker.GetOutput())
+    if name == 'rotation':
+        # Topology change is not distributed: the run gathers onto piece 0 (with the warning).
+        gathered = vtkSurfaceTracker()
+        gathered.SetInputConnection(field.GetOutputPort())
+        gathered.SetTopologyChange(True)
+        gathered.UpdateTimeStep(times[1], rank, ranks, 0)
+        n = gathered.GetOutput().GetNumberOfPoints()
+        if gathered.GetDistributed() or (n == 0) != (rank != 0):
+            failures.append('%s with topology change: rank %d distributed %d, %d points'
+                            % (name, rank, gathered.GetDistributed(), n))
     if rank != 0:
         controller.Send(piece, 0, TAG)
         continue
@@ -53,14 +68,17 @@ for name in sys.argv[1:]:
         append.AddInputData(other)
     append.Update()
     whole = append.GetOutput()
-    problems = pu.compare(whole, pu.serial_reference(pvd, times[-1]))
-    print('%s, %d ranks, pieces of %s points: %s'
+    report = {}
+    problems = pu.compare(whole, pu.serial_reference(pvd, times[-1]), report=report)
+    print('%s, %d ranks, pieces of %s points, largest distance %g%s, %d bytes sent by rank 0: %s'
           % (name, ranks, '+'.join(str(p.GetNumberOfPoints()) for p in [piece] + received),
+             report.get('distance', float('nan')), ' (bitwise)' if report.get('bitwise') else '',
+             tracker.GetSentBytes(),
              'FAILED: ' + '; '.join(problems) if problems else 'equal to serial'))
     failures += ['%s: %s' % (name, p) for p in problems]
 
 sys.stdout.flush()
-if rank == 0 and failures:
+if failures:
     raise SystemExit('FAILED:\n  ' + '\n  '.join(failures))
 if rank == 0:
     print('passed')

@@ -28,18 +28,25 @@ for name in sys.argv[1:]:
     pvd, times = pu.write_series(name, folder)
     mid, end = times[len(times) // 2], times[-1]
     reader = PVDReader(FileName=pvd)
-    reader.UpdatePipeline()  # as the GUI's Apply: the tracker's array list then knows the arrays
-    tracker = SurfaceTracker(Input=reader)  # noqa: F821 (from the plugin)
+    source = reader
+    if name == pu.FLUID:
+        source = MetaballField(Input=reader, **pu.FLUID_FIELD)  # noqa: F821 (from the plugin)
+    source.UpdatePipeline()  # as the GUI's Apply: the tracker's array list then knows the arrays
+    tracker = SurfaceTracker(Input=source)  # noqa: F821 (from the plugin)
     references = {t: pu.serial_reference(pvd, t) for t in (mid, end)}
     for label, t in (('middle', mid), ('end', end), ('middle again', mid)):
         tracker.UpdatePipeline(t)
         result = servermanager.Fetch(tracker)
-        problems = pu.compare(result, references[t])
-        print('%s, %d ranks, %s (t = %.4g): %d points (%s): %s'
+        report = {}
+        problems = pu.compare(result, references[t], report=report)
+        print('%s, %d ranks, %s (t = %.4g): %d points (%s), largest distance %g%s: %s'
               % (name, ranks, label, t, len(pu.owned_points(result)), pu.status_summary(result),
+                 report.get('distance', float('nan')), ' (bitwise)' if report.get('bitwise') else '',
                  'FAILED: ' + '; '.join(problems) if problems else 'equal to serial'))
         failures += ['%s %s: %s' % (name, label, p) for p in problems]
     Delete(tracker)
+    if source is not reader:
+        Delete(source)
     Delete(reader)
 
 sys.stdout.flush()

@@ -1,10 +1,12 @@
-"""Shared pieces of the parallel tests: the scenes written as .pvd series of .vti frames (what
-ParaView's reader splits between ranks), the serial reference run, and the comparison of a
+"""Shared pieces of the parallel tests: the scenes (metaball fields written as .pvd series of .vti
+frames, which ParaView's reader splits between ranks; the tiny SPH dam break of Testing/Data as a
+particle series through the Metaball Field), the serial reference run, and the comparison of a
 distributed result with it.
 
 The grids are longer along x than along y and z, so that ParaView's extent translator (block
 mode: the longest axis first) cuts the first piece boundary across x, the direction the scenes
-move in: the rotation turns the blob across it, the translation carries the ball through it."""
+move in: the rotation turns the blob across it, the translation carries the ball through it, the
+dam break's water runs along x."""
 import os
 
 import numpy as np
@@ -19,16 +21,31 @@ from surfacetracking import vtkMetaballField, vtkPaperSceneSource, vtkSurfaceTra
 SCENES = {
     'rotation': (vtkPaperSceneSource.ROTATION, 48, 0.25, (44, 32, 28)),
     'translation': (vtkPaperSceneSource.TRANSLATION, 24, 0.5, (44, 28, 28)),
-    # Until the SPH test scene is on main: four unequal metaballs, turning and rising (screw).
-    'fluid': (vtkPaperSceneSource.SCREW, 48, 0.25, (40, 32, 32)),
 }
+# The SPH scene (a particle series): the tiny dam break, 245 particles, 26 frames; the Metaball
+# Field with automatic bounds (the container: 0.4 x 0.16 x 0.3, longest along x), the parameters
+# of the plugin's particle test.
+FLUID = 'fluid'
+FLUID_FIELD = dict(DefaultRadius=0.03, Threshold=0.4, SampleSpacing=0.01)
+
+
+def fluid_series():
+    return os.path.join(os.environ['SURFACETRACKING_DATA'], 'Fluids', 'tiny', 'particles.pvd')
 
 STATUS_NAMES = {0: 'tracked', 1: 'outside grid', 2: 'degenerate', 3: 'undetermined'}
 
 
 def write_series(name, folder):
     """The scene's field as folder/field.pvd + frame_NNN.vti (inline binary: VTK 9.2's XML readers
-    cannot read appended data with Debian 12's expat); returns the .pvd path and the times."""
+    cannot read appended data with Debian 12's expat); returns the .pvd path and the times. The
+    fluid scene is the particle series as it is."""
+    if name == FLUID:
+        from paraview.modules.vtkPVVTKExtensionsIOCore import vtkPVDReader
+        from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
+        reader = vtkPVDReader()
+        reader.SetFileName(fluid_series())
+        reader.UpdateInformation()
+        return fluid_series(), list(reader.GetOutputInformation(0).Get(SDDP.TIME_STEPS()))
     kind, frames, revolutions, dims = SCENES[name]
     scene = vtkPaperSceneSource()
     scene.SetScene(kind)
@@ -73,13 +90,27 @@ def serial_reference(pvd, t, method=None):
     reader = vtkPVDReader()
     reader.SetFileName(pvd)
     tracker = vtkSurfaceTracker()
-    tracker.SetInputConnection(reader.GetOutputPort())
+    field = field_of(reader, pvd)  # kept alive while the tracker runs
+    tracker.SetInputConnection(field.GetOutputPort())
     if method is not None:
         tracker.SetVelocityMethod(method)
     tracker.UpdateTimeStep(t)
     out = vtkPolyData()
     out.DeepCopy(tracker.GetOutput())
     return out
+
+
+def field_of(reader, pvd):
+    """The field a series' reader gives: itself, or for the particle series the Metaball Field
+    on it (plain VTK)."""
+    if pvd != fluid_series():
+        return reader
+    field = vtkMetaballField()
+    field.SetInputConnection(reader.GetOutputPort())
+    field.SetDefaultRadius(FLUID_FIELD['DefaultRadius'])
+    field.SetThreshold(FLUID_FIELD['Threshold'])
+    field.SetSampleSpacing(FLUID_FIELD['SampleSpacing'])
+    return field
 
 
 def owned_points(mesh):
@@ -91,12 +122,16 @@ def owned_points(mesh):
     return np.nonzero((vtk_to_numpy(ghosts) & 1) == 0)[0]
 
 
-def compare(result, reference, tolerance=1e-9):
-    """Failures (strings) of a distributed result against the serial reference: the same number of
-    points; the points matched by their initial position (point - Displacement); each within
-    tolerance of its serial position; every point array of the reference equal (within tolerance
-    relative to the array's largest value); no vertex stopped that the serial run did not stop."""
+def compare(result, reference, tolerance=1e-9, report=None):
+    """Failures (strings) of a distributed result against the serial reference: distributed (its
+    points carry vtkGhostType: not gathered onto one rank); the same number of points; the points
+    matched by their initial position (point - Displacement); each within tolerance of its serial
+    position; every point array of the reference equal (within tolerance relative to the array's
+    largest value; NaN where the serial value is NaN); no vertex stopped that the serial run did
+    not stop. report (a dict): the largest distance and whether the points are bitwise equal."""
     failures = []
+    if result.GetPointData().GetArray('vtkGhostType') is None:
+        failures.append('not distributed (no vtkGhostType: gathered onto one rank)')
     keep = owned_points(result)
     n, m = len(keep), reference.GetNumberOfPoints()
     if n != m:
@@ -122,6 +157,9 @@ def compare(result, reference, tolerance=1e-9):
     if len(set(match.tolist())) != m or gap > 1e-7:
         return ['points do not match the serial run one to one by initial position (gap %g)' % gap]
     err = np.linalg.norm(X - Xs[match], axis=1).max()
+    if report is not None:
+        report['distance'] = err
+        report['bitwise'] = bool(np.array_equal(X, Xs[match]))
     if not err <= tolerance:
         failures.append('largest distance to the serial point %g > %g' % (err, tolerance))
     pd, pds = result.GetPointData(), reference.GetPointData()
@@ -133,10 +171,14 @@ def compare(result, reference, tolerance=1e-9):
             continue
         va = vtk_to_numpy(a)[keep].astype(float)
         vs = vtk_to_numpy(pds.GetArray(k))[match].astype(float)
+        if va.shape != vs.shape or not np.array_equal(np.isnan(va), np.isnan(vs)):
+            failures.append('point array %s differs in shape or NaNs' % name)
+            continue
+        va, vs = np.nan_to_num(va), np.nan_to_num(vs)
         scale = max(1.0, np.abs(vs).max()) if vs.size else 1.0
-        if va.shape != vs.shape or not (np.abs(va - vs).max() <= tolerance * scale):
+        if not (np.abs(va - vs).max(initial=0.0) <= tolerance * scale):
             failures.append('point array %s differs (largest difference %g)'
-                            % (name, np.abs(va - vs).max() if va.shape == vs.shape else np.inf))
+                            % (name, np.abs(va - vs).max()))
     status = vtk_to_numpy(pd.GetArray('Status'))[keep]
     serial_status = vtk_to_numpy(pds.GetArray('Status'))[match]
     stopped = np.isin(status, (1, 2)) & ~np.isin(serial_status, (1, 2))
