@@ -1,6 +1,7 @@
 # Plain C++17 + Eigen numerics, no VTK headers: testable and benchmarkable alone.
 # An OBJECT library, so that it links into the VTK module without an export of its own.
 add_library(SurfaceTrackingCore OBJECT
+  Core/BandFlow.cxx
   Core/Curvature.cxx
   Core/Fairing.cxx
   Core/GridField.cxx

@@ -287,6 +287,13 @@ bool DistributedRun::Start(vtkImageData* image, vtkDataArray* scalars, GridField
   vtkPolyData* surface, const TrackerOptions& options, std::vector<std::string>& warnings,
   vtkPolyData* structure, std::string& error)
 {
+  if (options.velocity.method == VelocityMethod::BandFlow)
+  {
+    // Its fits and their warm start are per vertex of the whole mesh (BandFlow.h): not synced.
+    error = "band flow (VelocityMethod 4) does not support distributed tracking yet: track on one "
+            "process, or choose another velocity method";
+    return false;
+  }
   error = CheckWindow(
     this->Run->Part().Boxes(), this->Comm->Rank(), this->Comm->Size(), this->Comm->C, field);
   if (!error.empty())

@@ -44,7 +44,8 @@ constexpr bool Same(int value, Core core)
 static_assert(Same(vtkSurfaceTracker::NORMAL_VELOCITY, surftrack::VelocityMethod::Normal) &&
     Same(vtkSurfaceTracker::TOTAL_VELOCITY, surftrack::VelocityMethod::TotalVelocity) &&
     Same(vtkSurfaceTracker::CURVATURE_INVARIANCE, surftrack::VelocityMethod::CurvatureInvariance) &&
-    Same(vtkSurfaceTracker::RIGID_COMPLETION, surftrack::VelocityMethod::RigidCompletion),
+    Same(vtkSurfaceTracker::RIGID_COMPLETION, surftrack::VelocityMethod::RigidCompletion) &&
+    Same(vtkSurfaceTracker::BAND_FLOW, surftrack::VelocityMethod::BandFlow),
   "vtkSurfaceTracker::VelocityMethods must match surftrack::VelocityMethod");
 static_assert(Same(vtkSurfaceTracker::KANATANI, surftrack::CurvatureFormula::Kanatani) &&
     Same(vtkSurfaceTracker::BELYAEV, surftrack::CurvatureFormula::Belyaev),
@@ -646,24 +647,24 @@ namespace
 {
 const char* const VelocityMethodNames[][2] = { { "normal", "normal velocity" },
   { "total", "total velocity" }, { "curvature", "curvature invariance" },
-  { "rigid", "rigid completion" } };
+  { "rigid", "rigid completion" }, { "band", "band flow" } };
 }
 
 const char* vtkSurfaceTracker::GetVelocityMethodName(int method)
 {
-  return method >= NORMAL_VELOCITY && method <= RIGID_COMPLETION ? VelocityMethodNames[method][0]
-                                                                 : nullptr;
+  return method >= NORMAL_VELOCITY && method <= BAND_FLOW ? VelocityMethodNames[method][0]
+                                                          : nullptr;
 }
 
 const char* vtkSurfaceTracker::GetVelocityMethodTitle(int method)
 {
-  return method >= NORMAL_VELOCITY && method <= RIGID_COMPLETION ? VelocityMethodNames[method][1]
-                                                                 : nullptr;
+  return method >= NORMAL_VELOCITY && method <= BAND_FLOW ? VelocityMethodNames[method][1]
+                                                          : nullptr;
 }
 
 int vtkSurfaceTracker::GetVelocityMethodFromName(const char* name)
 {
-  for (int m = NORMAL_VELOCITY; name && m <= RIGID_COMPLETION; ++m)
+  for (int m = NORMAL_VELOCITY; name && m <= BAND_FLOW; ++m)
   {
     if (std::strcmp(name, VelocityMethodNames[m][0]) == 0)
     {

@@ -90,8 +90,10 @@ public:
     NORMAL_VELOCITY = 0,      ///< v = -f_t grad f/|grad f|^2 (paper Eq. 4): no tangential part
     TOTAL_VELOCITY = 1,       ///< level set + unit-normal invariance [Stam and Schmidt 2011]
     CURVATURE_INVARIANCE = 2, ///< all six rows, weighted (paper Eq. 11)
-    RIGID_COMPLETION = 3      ///< level set + curvature rows; where they say nothing, the rigid
+    RIGID_COMPLETION = 3,     ///< level set + curvature rows; where they say nothing, the rigid
                               ///< motion that best fits the rows of a neighbourhood
+    BAND_FLOW = 4             ///< the affine motion of a neighbourhood fitted to the field's band
+                              ///< around the surface between the frames
   };
   enum CurvatureFormulas
   {
@@ -126,12 +128,13 @@ public:
   ///@{
   /// Which conditions determine the velocity. Default RIGID_COMPLETION: better than curvature
   /// invariance (the paper's method) on every scene of the experiments (Examples/RESULTS.md).
-  vtkSetClampMacro(VelocityMethod, int, NORMAL_VELOCITY, RIGID_COMPLETION);
+  vtkSetClampMacro(VelocityMethod, int, NORMAL_VELOCITY, BAND_FLOW);
   vtkGetMacro(VelocityMethod, int);
   void SetVelocityMethodToNormal() { this->SetVelocityMethod(NORMAL_VELOCITY); }
   void SetVelocityMethodToTotalVelocity() { this->SetVelocityMethod(TOTAL_VELOCITY); }
   void SetVelocityMethodToCurvatureInvariance() { this->SetVelocityMethod(CURVATURE_INVARIANCE); }
   void SetVelocityMethodToRigidCompletion() { this->SetVelocityMethod(RIGID_COMPLETION); }
+  void SetVelocityMethodToBandFlow() { this->SetVelocityMethod(BAND_FLOW); }
   ///@}
 
   ///@{

@@ -23,7 +23,7 @@ import runner
 NAME = 'exp9_fluid'
 TITLE = 'Experiment 9: SPH fluids against the particles (labels, velocity, stopped, coverage)'
 SCENES = ['dambreak', 'steps', 'drop']
-METHODS = ['normal', 'total', 'curvature', 'rigid']
+METHODS = ['normal', 'total', 'curvature', 'rigid', 'band']
 STYLE = {'normal': ('#7f7f7f', 'v'), 'total': ('#ff7f0e', 's'), 'curvature': ('#1f77b4', 'o'),
          'rigid': ('#2ca02c', 'D'), fluid.CEILING: ('#d62728', '*')}
 

@@ -6,8 +6,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import scenes  # noqa: E402
 
-COLOR = {'normal': '#7f7f7f', 'total': '#ff7f0e', 'curvature': '#1f77b4', 'rigid': '#2ca02c'}
-MARKER = {'normal': 'v', 'total': 's', 'curvature': 'o', 'rigid': 'D'}
+COLOR = {'normal': '#7f7f7f', 'total': '#ff7f0e', 'curvature': '#1f77b4', 'rigid': '#2ca02c',
+         'band': '#d62728'}
+MARKER = {'normal': 'v', 'total': 's', 'curvature': 'o', 'rigid': 'D', 'band': '^'}
 
 
 def figure(ncols=1, nrows=1, width=5.2, height=3.4):

@@ -26,6 +26,7 @@ METHODS = [  # (short name, vtkSurfaceTracker.VelocityMethod, label)
     ('total', int(vtkSurfaceTracker.TOTAL_VELOCITY), 'total velocity'),
     ('curvature', int(vtkSurfaceTracker.CURVATURE_INVARIANCE), 'curvature invariance'),
     ('rigid', int(vtkSurfaceTracker.RIGID_COMPLETION), 'rigid completion'),
+    ('band', int(vtkSurfaceTracker.BAND_FLOW), 'band flow'),
 ]
 METHOD_NAMES = [m[0] for m in METHODS]
 METHOD_ID = {m[0]: m[1] for m in METHODS}

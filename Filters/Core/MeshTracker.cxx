@@ -261,6 +261,7 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
   this->Det.assign(n, 0.0);
   this->FairDisp.assign(n, 0.0);
   this->Stat.assign(n, VertexStatus::Tracked);
+  this->Motions.clear();
 
   // Where Newton finds no surface, the searches of SurfaceRecovery.h: along the vertex's mesh
   // normal, then from its neighbours on the surface.
@@ -270,6 +271,7 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
     this->Stat, parallelFor);
   this->Length =
     MedianCurvatureRadius(field, options.velocity.formula, this->X, this->Stat, this->Dist);
+  this->Cell = field.MeanSpacing();
   this->MeshChanged = options.remeshing.enabled;
   if (options.remeshing.enabled)
   {
@@ -312,10 +314,15 @@ void MeshTracker::DeriveConnectivity()
 {
   this->Ring = BuildRings(this->X, this->Tris);
   this->Near = Neighbourhoods();
-  if (this->Opt.velocity.method == VelocityMethod::RigidCompletion)
+  if (this->Opt.velocity.method == VelocityMethod::RigidCompletion ||
+    this->Opt.velocity.method == VelocityMethod::BandFlow)
   {
-    this->Near = MaterialNeighbourhoods(
-      this->X, this->Opt.rigid.neighbourhoodRadius * this->Length, this->Search);
+    double radius = this->Opt.rigid.neighbourhoodRadius * this->Length;
+    if (this->Opt.velocity.method == VelocityMethod::BandFlow && this->Opt.band.maxRadius > 0.0)
+    {
+      radius = std::min(radius, this->Opt.band.maxRadius * this->Cell);
+    }
+    this->Near = MaterialNeighbourhoods(this->X, radius, this->Search);
   }
 }
 
@@ -458,39 +465,73 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   this->Dist.Sync(Arrays(this->X)); // the rigid fits read the ghosts' positions
   clock.Lap(&StepTimings::projection);
 
-  std::vector<FieldSample> samples;
-  std::vector<char> sampled;
+  // The step of each vertex over the frame (steps), with the velocity it stands for (rh; r0 at
+  // the start of the step, for the midpoint rule).
   std::vector<VelocityResult> r0, rh;
-  this->Jets(f0, f1, dt, 0.0, this->X, parallelFor, samples, sampled);
-  clock.Lap(&StepTimings::derivatives);
-  this->Velocities(this->X, samples, sampled, parallelFor, r0);
-  clock.Lap(&StepTimings::solve);
-  std::vector<Vec3> xh(this->X);
-  for (size_t i = 0; i < n; ++i)
+  std::vector<Vec3> steps(n, Vec3::Zero());
+  if (options.velocity.method == VelocityMethod::BandFlow)
   {
-    if (!this->Dist.Owns(i))
+    std::vector<BandResult> band;
+    BandDisplacements(f0, f1, this->X, this->Near, options.band, this->Motions, band, parallelFor);
+    clock.Lap(&StepTimings::solve);
+    r0.assign(n, VelocityResult());
+    rh.assign(n, VelocityResult());
+    for (size_t i = 0; i < n; ++i)
     {
-      continue;
-    }
-    if (r0[i].valid && (offSurface[i] || wild(this->X[i], 0.5 * dt * r0[i].v)))
-    {
-      r0[i].valid = false;
-    }
-    if (r0[i].valid)
-    {
-      xh[i] = MoveInBox(f1, this->X[i], 0.5 * dt * r0[i].v);
-    }
-    else if (this->Stat[i] != VertexStatus::OutsideGrid)
-    {
-      this->Stat[i] = VertexStatus::Degenerate;
+      if (band[i].valid && !offSurface[i] && this->Stat[i] != VertexStatus::OutsideGrid)
+      {
+        steps[i] = band[i].d;
+        rh[i].v = band[i].d / dt;
+        rh[i].residual = band[i].residual / dt;
+        rh[i].determinacy = band[i].determinacy;
+        rh[i].rank = band[i].determinacy > options.velocity.singularValueThreshold ? 3 : 2;
+        rh[i].valid = r0[i].valid = true;
+      }
+      else if (this->Stat[i] != VertexStatus::OutsideGrid)
+      {
+        this->Stat[i] = VertexStatus::Degenerate;
+      }
     }
   }
-  this->Dist.Sync(Arrays(xh));
-  clock.Lap(&StepTimings::projection);
-  this->Jets(f0, f1, dt, 0.5, xh, parallelFor, samples, sampled);
-  clock.Lap(&StepTimings::derivatives);
-  this->Velocities(xh, samples, sampled, parallelFor, rh);
-  clock.Lap(&StepTimings::solve);
+  else
+  {
+    std::vector<FieldSample> samples;
+    std::vector<char> sampled;
+    this->Jets(f0, f1, dt, 0.0, this->X, parallelFor, samples, sampled);
+    clock.Lap(&StepTimings::derivatives);
+    this->Velocities(this->X, samples, sampled, parallelFor, r0);
+    clock.Lap(&StepTimings::solve);
+    std::vector<Vec3> xh(this->X);
+    for (size_t i = 0; i < n; ++i)
+    {
+      if (!this->Dist.Owns(i))
+      {
+        continue;
+      }
+      if (r0[i].valid && (offSurface[i] || wild(this->X[i], 0.5 * dt * r0[i].v)))
+      {
+        r0[i].valid = false;
+      }
+      if (r0[i].valid)
+      {
+        xh[i] = MoveInBox(f1, this->X[i], 0.5 * dt * r0[i].v);
+      }
+      else if (this->Stat[i] != VertexStatus::OutsideGrid)
+      {
+        this->Stat[i] = VertexStatus::Degenerate;
+      }
+    }
+    this->Dist.Sync(Arrays(xh));
+    clock.Lap(&StepTimings::projection);
+    this->Jets(f0, f1, dt, 0.5, xh, parallelFor, samples, sampled);
+    clock.Lap(&StepTimings::derivatives);
+    this->Velocities(xh, samples, sampled, parallelFor, rh);
+    clock.Lap(&StepTimings::solve);
+    for (size_t i = 0; i < n; ++i)
+    {
+      steps[i] = dt * rh[i].v;
+    }
+  }
 
   // The step, then the projection onto f1; a vertex that finds no surface is searched for from
   // its neighbours that did (lost: 0 on the surface, 1 to be found, 2 outside the grid or
@@ -507,12 +548,12 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
         lost[i] = 2;
         continue;
       }
-      if (!r0[i].valid || !rh[i].valid || wild(this->X[i], dt * rh[i].v))
+      if (!r0[i].valid || !rh[i].valid || wild(this->X[i], steps[i]))
       {
         this->Stat[i] = VertexStatus::Degenerate;
         continue;
       }
-      Vec3 x1 = MoveInBox(f1, this->X[i], dt * rh[i].v);
+      Vec3 x1 = MoveInBox(f1, this->X[i], steps[i]);
       if (!onto(f1, x1, normals[i]))
       {
         this->Stat[i] = VertexStatus::Degenerate;

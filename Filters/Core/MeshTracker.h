@@ -17,6 +17,7 @@
 #ifndef SurfaceTracking_MeshTracker_h
 #define SurfaceTracking_MeshTracker_h
 
+#include "BandFlow.h"
 #include "Fairing.h"
 #include "Projection.h"
 #include "Remesh.h"
@@ -227,6 +228,7 @@ private:
   NeighbourSearch Search = ExhaustiveSearch;
   RegionContour Contour;
   double Length = 1.0;
+  double Cell = 1.0; // the grid's mean spacing at the start
   // The mesh and what follows from it.
   std::vector<Vec3> X;
   std::vector<std::array<int, 3>> Tris;
@@ -241,6 +243,7 @@ private:
   std::int64_t NextId = 0;
   MeshChanges Change;
   bool MeshChanged = false;
+  std::vector<AffineMotion> Motions; // BandFlow: the fits of the last step
 };
 }
 

@@ -17,8 +17,10 @@ enum class VelocityMethod
   Normal = 0,              ///< v = -f_t g / |g|^2 (paper Eq. 4): no tangential part
   TotalVelocity = 1,       ///< level set + total-velocity rows [Stam and Schmidt 2011]
   CurvatureInvariance = 2, ///< all six rows, weighted (paper Eq. 11)
-  RigidCompletion = 3      ///< level set + curvature rows, completed by a neighbourhood's rigid
+  RigidCompletion = 3,     ///< level set + curvature rows, completed by a neighbourhood's rigid
                            ///< motion where they say nothing (RigidCompletion.h)
+  BandFlow = 4             ///< a neighbourhood's affine motion fitted to the band around the
+                           ///< surface between the frames (BandFlow.h)
 };
 
 /// Formula for the Gaussian curvature (Curvature.h); the mean curvature is the same in both.
@@ -62,6 +64,19 @@ struct RigidCompletionOptions
   /// Damping of each neighbourhood's fitted rotation, relative to the largest eigenvalue of its
   /// translation block, so that an invisible spin falls back to none.
   double rigidDamping = 1e-3;
+};
+
+/// Band flow (BandFlow.h); its neighbourhoods are rigid completion's (RigidCompletionOptions::
+/// neighbourhoodRadius times the length scale), at most maxRadius grid cells across.
+struct BandFlowOptions
+{
+  int bandPoints = 2;          ///< K: band points at k delta, k = -K..K, along the normal
+  double bandSpacing = 1.0;    ///< delta, in grid cells (the mean spacing)
+  int iterations = 3;          ///< warped Gauss-Newton iterations per step
+  double linearDamping = 1e-5; ///< mu relative to the translation block's largest eigenvalue
+  double maxRadius = 20.0;     ///< the neighbourhoods' largest radius, grid cells (0: no limit)
+  double coarseSigma = 0.0;    ///< > 0: a first pass on the frames smoothed by this (cells)
+  int coarseIterations = 1;    ///< iterations of that pass
 };
 
 /// Mesh fairing after each step (Fairing.h, paper Sec. 3.4).
@@ -109,6 +124,7 @@ struct TrackerOptions
   double iso = 0.0; ///< the tracked surface f = iso
   VelocityOptions velocity;
   RigidCompletionOptions rigid;
+  BandFlowOptions band;
   FairingOptions fairing;
   ProjectionOptions projection;
   RemeshingOptions remeshing;

@@ -330,6 +330,7 @@
           <Entry text="Total velocity" value="1" />
           <Entry text="Curvature invariance" value="2" />
           <Entry text="Rigid completion" value="3" />
+          <Entry text="Band flow" value="4" />
         </EnumerationDomain>
         <Documentation>
           Which conditions determine the velocity. Default Rigid completion. Normal:
@@ -338,7 +339,10 @@
           rows (level set, total velocity, Gaussian and mean curvature invariance), weighted
           (paper Eq. 11). Rigid completion: the level-set and curvature rows; where they say
           nothing, the rigid motion that best fits the rows of a material neighbourhood (see
-          Neighbourhood Radius).
+          Neighbourhood Radius). Band flow: the affine motion of each material neighbourhood
+          (at most 20 grid cells across) fitted to the field's band around the surface between
+          the frames (the level-set condition for every iso-value near the surface); follows
+          non-rigid flow such as SPH fluids.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty command="SetTotalVelocityWeight"

@@ -7,6 +7,9 @@
   completion keep the ball, normal velocity loses it;
 - non-rigid scene (experiment 2's `nonrigid`: the three balls under a time-varying affine map,
   half a period): rigid completion no worse than curvature invariance;
+- band flow (not the default): on the rotation at least as good as rigid completion, exact on
+  the translation as total velocity, and on the non-rigid scene without fairing (an affine
+  motion, which its neighbourhood fits represent) under 1 % sigma;
 - convergence (experiment 7): halving the grid spacing and the frame step together cuts the
   error of rigid completion by more than 2x (order > 1).
 """
@@ -81,6 +84,25 @@ class Convergence(unittest.TestCase):
         coarse = error('rotation', 'rigid', grid=25, frames=40, revolutions=0.125)[0]
         fine = error('rotation', 'rigid', grid=49, frames=80, revolutions=0.125)[0]
         self.assertGreater(coarse / fine, 2.0)
+
+
+class BandFlow(unittest.TestCase):
+    def test_rigid_scenes(self):
+        # measured: rotation rigid 1.57, band 0.056; translation total 0.0341, band 0.0336 % sigma
+        rot = {m: error('rotation', m, **Rotation.SIZE)[0] for m in ('rigid', 'band')}
+        tra = {m: error('translation', m, **Translation.SIZE)[0] for m in ('total', 'band')}
+        self.assertLessEqual(rot['band'], rot['rigid'])
+        self.assertLess(rot['band'], 1.0)
+        self.assertLess(abs(tra['band'] - tra['total']), 0.1 * tra['total'] + 0.002)
+
+    def test_nonrigid_affine_without_fairing(self):
+        # measured: rigid 10.4 / 10.9, band 0.036 / 0.027 % sigma (mean / end); with the default
+        # fairing band flow is 3.4 % (the springs' rest lengths resist the strain)
+        size = dict(NonRigid.SIZE, params=dict(FairingIterations=0))
+        e = {m: error('nonrigid', m, **size) for m in ('rigid', 'band')}
+        self.assertLess(e['band'][0], 1.0)
+        self.assertLess(e['band'][1], 1.0)
+        self.assertLess(e['band'][0], 0.2 * e['rigid'][0])
 
 
 if __name__ == '__main__':

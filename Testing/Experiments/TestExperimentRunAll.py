@@ -57,8 +57,9 @@ class RunAllQuick(unittest.TestCase):
     def test_csv(self):
         with open(os.path.join(OUT, 'exp2_rotation.csv')) as f:
             rows = list(csv.DictReader(f))
-        self.assertEqual(len(rows), 16)  # 4 scenes x 4 methods
-        self.assertEqual({r['method'] for r in rows}, {'normal', 'total', 'curvature', 'rigid'})
+        self.assertEqual(len(rows), 20)  # 4 scenes x 5 methods
+        self.assertEqual({r['method'] for r in rows},
+                         {'normal', 'total', 'curvature', 'rigid', 'band'})
         for r in rows:
             self.assertGreaterEqual(float(r['mean_err']), 0.0)
 

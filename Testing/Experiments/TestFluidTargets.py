@@ -61,5 +61,30 @@ class Targets(unittest.TestCase):
         self.assertLessEqual(np.nanmax(r['series']['step_ratio']), 1.5)
 
 
+class BandFlow(unittest.TestCase):
+    """The band-flow velocity (VelocityMethod BAND_FLOW, not the default): measured on this scene
+    at 0.2 / 0.6 / 1.0 s: labels 76 / 62 / 57 % (normal 50 / 26 / 45 %, ceiling 91 / 80 / 73 %),
+    velocity error 0.18 / 0.29 / 0.38 (normal 0.65 / 0.50 / 0.86), none stopped, largest step
+    2.9 times the fastest particle's."""
+
+    def test_no_vertex_lost(self):
+        _, r = rows('band')
+        self.assertLessEqual(np.nanmax(r['series']['stopped']), 0.01)
+
+    def test_labels_better_than_normal_and_0_7_of_the_ceiling(self):
+        b, _ = rows('band')
+        n, _ = rows('normal')
+        c, _ = rows(fluid.CEILING)
+        for t in b:
+            self.assertGreater(b[t]['labels'], n[t]['labels'] + 0.05, t)
+            self.assertGreaterEqual(b[t]['labels'], 0.7 * c[t]['labels'], t)
+
+    def test_velocity_error_0_6_of_normal(self):
+        b, _ = rows('band')
+        n, _ = rows('normal')
+        for t in b:
+            self.assertLessEqual(b[t]['velerr'], 0.6 * n[t]['velerr'], t)
+
+
 if __name__ == '__main__':
     unittest.main(verbosity=2)

@@ -119,8 +119,9 @@ class OutputTest(unittest.TestCase):
 class NamesTest(unittest.TestCase):
     def test_velocity_method_names(self):
         # The short names the CLI and the viewer accept, and their titles.
-        names = ["normal", "total", "curvature", "rigid"]
-        titles = ["normal velocity", "total velocity", "curvature invariance", "rigid completion"]
+        names = ["normal", "total", "curvature", "rigid", "band"]
+        titles = ["normal velocity", "total velocity", "curvature invariance", "rigid completion",
+                  "band flow"]
         for method, (name, title) in enumerate(zip(names, titles)):
             self.assertEqual(vtkSurfaceTracker.GetVelocityMethodName(method), name)
             self.assertEqual(vtkSurfaceTracker.GetVelocityMethodTitle(method), title)

@@ -950,7 +950,7 @@ class ParameterTest(Case):
         def case():
             mesh = sphere_mesh()
             dx = {}
-            for method in range(4):
+            for method in range(5):
                 tracker, msg = new_tracker(ball_source(), mesh,
                                            VelocityMethod=method)
                 out = run(tracker)
@@ -961,8 +961,8 @@ class ParameterTest(Case):
             tracker = vtkSurfaceTracker()
             tracker.SetVelocityMethod(-1)
             assert tracker.GetVelocityMethod() == 0
-            tracker.SetVelocityMethod(4)
-            assert tracker.GetVelocityMethod() == 3
+            tracker.SetVelocityMethod(5)
+            assert tracker.GetVelocityMethod() == 4
             return dict(s, mean_dx=dx)
         self.run_case(case)
 
