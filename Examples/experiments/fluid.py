@@ -434,7 +434,8 @@ def run_one(run):
     series = {s: np.full(n, np.nan) for s in SERIES}
     series['stopped'][0] = 0.0
     # at the start, on the labelled contour itself (100 % by construction: the harness's check)
-    series['labels'][0] = label_agreement(carried, p_prev, numpy_of(
+    # (remeshed: on the tracker's remeshed start, its labels carried by the remeshing)
+    series['labels'][0] = label_agreement(carried, p_prev, pts if changing else numpy_of(
         mesh0.GetPoints().GetData()).astype(np.float64))
     series['angle_p1'][0] = float(np.percentile(runner.triangle_min_angles(pts, tris), 1))
     series['edge_ratio'][0] = edge_ratio(pts, edges)

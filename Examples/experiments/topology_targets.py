@@ -118,9 +118,16 @@ def summary(name, rows, cost, counts):
     ]
     for target, value, met in lines:
         print(f"| {target} | {value} | {'yes' if met else 'no'} |")
+    bad = (r['components'] != r['field_components']) | (r['self_intersections'] > 0) | \
+        (r['coverage'] < 0.995) | (r['off'] > 0.005)
+    for k in np.flatnonzero(bad):
+        print('  t = %.3f: components %d (field %d), %d self-intersecting pairs, coverage %.2f %%, '
+              'off %.2f %%' % (r['t'][k], r['components'][k], r['field_components'][k],
+                               r['self_intersections'][k], 100 * r['coverage'][k],
+                               100 * r['off'][k]))
 
 
-def render(kept, path):
+def render_frames(kept, path):
     import render as rnd
     panels, points = [], []
     for k in sorted(kept):
@@ -153,7 +160,7 @@ def main():
         _, _, off, _ = track(name, a.grid, False, a.frames, measure=False)
         summary(name, rows, (on, off), counts)
         if kept:
-            render(kept, a.render)
+            render_frames(kept, a.render)
     print('load average: %.2f %.2f %.2f' % os.getloadavg())
     return 0
 

@@ -11,6 +11,7 @@ and the mesh following the field's topology.
   topology_scenes.py): at every third frame the mesh has the field's components, no
   self-intersection, covers the field's contour and lies on it; labels (the ball at the start)
   are back on their ball after the fuse and part.
+- The remeshed fluid (the tiny dam break) stays bounded: an expected failure, a known bug.
 """
 import os
 import sys
@@ -173,6 +174,29 @@ class Remeshing(unittest.TestCase):
         _, components = self.track_topology('pinch')
         self.assertEqual(components[0], 1)
         self.assertEqual(components[-1], 2, 'the neck pinches in two')
+
+    @unittest.expectedFailure
+    def test_fluid_remeshing_stays_bounded(self):
+        """KNOWN BUG (Examples/RESULTS.md section 10): on the tiny dam break the remeshed mesh
+        grows without bound (1661, 1662, 1848, 5934, 161297 vertices over frames 0-4); a remeshed
+        mesh of the same surface should stay within twice its start's count over 3 frames."""
+        import fluid
+        source = fluid.particle_series.ParticleSeries(fluid.TINY_PVD)
+        field = fluid.make_field(source, fluid.scene_info(fluid.TINY_PVD), 'container')
+        times = source.times
+        field.UpdateTimeStep(times[0])
+        x0 = vtk_to_numpy(source.frame(0).GetPoints().GetData()).astype(np.float64)
+        labels = fluid.labels_of(x0)
+        particles = fluid.Particles(source.frame(0), labels, int(labels.max() - labels.min() + 1))
+        tr = vtkSurfaceTracker()
+        tr.SetInputConnection(field.GetOutputPort())
+        tr.SetSurfaceData(fluid.labelled_mesh(field.GetOutput(), particles))
+        tr.SetRemeshing(True)
+        tr.UpdateTimeStep(times[0])
+        start = tr.GetOutput().GetNumberOfPoints()
+        for t in times[1:4]:
+            tr.UpdateTimeStep(t)
+            self.assertLessEqual(tr.GetOutput().GetNumberOfPoints(), 2 * start, f't = {t}')
 
 
 if __name__ == '__main__':
