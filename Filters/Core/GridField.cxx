@@ -152,38 +152,54 @@ bool MakePointStencil(const Vec3& x, const std::array<int, 3>& dims, const Vec3&
 
 // Contract the 6^3 samples around the stencil axis by axis: a[dz][dy][dx] accumulates
 // d^(dx+dy+dz) f / dx^dx dy^dy dz^dz, only for dx + dy + dz <= MaxOrder. Then fill the jet.
+// The x-derivative orders dx run side by side in the lanes of one Eigen vector (SIMD packets):
+// each lane is the scalar sum, term by term in the same order from 0.0, so the results are
+// bitwise those of one scalar loop per order. Lanes past MaxOrder (padding to whole packets)
+// and entries with dx + dy + dz > MaxOrder are computed but never read.
 template <int MaxOrder>
 void Contract(const double* data, const std::array<int, 3>& dims, const PointStencil& s, Jet& jet)
 {
-  double a[MaxOrder + 1][MaxOrder + 1][MaxOrder + 1] = {};
+  constexpr int Lanes = (MaxOrder + 2) / 2 * 2;
+  using Vec = Eigen::Matrix<double, Lanes, 1>;
   const size_t nx = dims[0];
   const size_t nxy = nx * dims[1];
-  const auto& sx = s.x;
   const auto& sy = s.y;
   const auto& sz = s.z;
+  Vec wx[StencilSize]; // wx[m][dx] = x weight of order dx at node m
+  for (int m = 0; m < StencilSize; ++m)
+  {
+    wx[m].setZero();
+    for (int dx = 0; dx <= MaxOrder; ++dx)
+    {
+      wx[m][dx] = s.x.w[dx][m];
+    }
+  }
+  Vec acc[MaxOrder + 1][MaxOrder + 1]; // [dz][dy], lanes dx
+  for (auto& byZ : acc)
+  {
+    for (Vec& v : byZ)
+    {
+      v.setZero();
+    }
+  }
   for (int kk = 0; kk < StencilSize; ++kk)
   {
-    double byY[MaxOrder + 1][MaxOrder + 1] = {}; // [dy][dx]
+    Vec byY[MaxOrder + 1]; // [dy], lanes dx
+    for (Vec& v : byY)
+    {
+      v.setZero();
+    }
     for (int jj = 0; jj < StencilSize; ++jj)
     {
-      const double* row = data + (sz.base + kk) * nxy + (sy.base + jj) * nx + sx.base;
-      double byX[MaxOrder + 1];
-      for (int dx = 0; dx <= MaxOrder; ++dx)
+      const double* row = data + (sz.base + kk) * nxy + (sy.base + jj) * nx + s.x.base;
+      Vec byX = Vec::Zero();
+      for (int m = 0; m < StencilSize; ++m)
       {
-        double sum = 0.0;
-        for (int m = 0; m < StencilSize; ++m)
-        {
-          sum += sx.w[dx][m] * row[m];
-        }
-        byX[dx] = sum;
+        byX += wx[m] * row[m];
       }
       for (int dy = 0; dy <= MaxOrder; ++dy)
       {
-        const double wy = sy.w[dy][jj];
-        for (int dx = 0; dx + dy <= MaxOrder; ++dx)
-        {
-          byY[dy][dx] += wy * byX[dx];
-        }
+        byY[dy] += sy.w[dy][jj] * byX;
       }
     }
     for (int dz = 0; dz <= MaxOrder; ++dz)
@@ -191,30 +207,28 @@ void Contract(const double* data, const std::array<int, 3>& dims, const PointSte
       const double wz = sz.w[dz][kk];
       for (int dy = 0; dy + dz <= MaxOrder; ++dy)
       {
-        for (int dx = 0; dx + dy + dz <= MaxOrder; ++dx)
-        {
-          a[dz][dy][dx] += wz * byY[dy][dx];
-        }
+        acc[dz][dy] += wz * byY[dy];
       }
     }
   }
+  const auto a = [&acc](int dz, int dy, int dx) { return acc[dz][dy][dx]; };
 
-  jet.f = a[0][0][0];
+  jet.f = a(0, 0, 0);
   if constexpr (MaxOrder >= 1)
   {
-    jet.g = Vec3(a[0][0][1], a[0][1][0], a[1][0][0]);
+    jet.g = Vec3(a(0, 0, 1), a(0, 1, 0), a(1, 0, 0));
   }
   if constexpr (MaxOrder >= 2)
   {
-    jet.H << a[0][0][2], a[0][1][1], a[1][0][1], //
-      a[0][1][1], a[0][2][0], a[1][1][0],        //
-      a[1][0][1], a[1][1][0], a[2][0][0];
+    jet.H << a(0, 0, 2), a(0, 1, 1), a(1, 0, 1), //
+      a(0, 1, 1), a(0, 2, 0), a(1, 1, 0),        //
+      a(1, 0, 1), a(1, 1, 0), a(2, 0, 0);
   }
   if constexpr (MaxOrder >= 3)
   {
     // Order: xxx xxy xxz xyy xyz xzz yyy yyz yzz zzz, with a[dz][dy][dx].
-    jet.third = { a[0][0][3], a[0][1][2], a[1][0][2], a[0][2][1], a[1][1][1], a[2][0][1],
-      a[0][3][0], a[1][2][0], a[2][1][0], a[3][0][0] };
+    jet.third = { a(0, 0, 3), a(0, 1, 2), a(1, 0, 2), a(0, 2, 1), a(1, 1, 1), a(2, 0, 1),
+      a(0, 3, 0), a(1, 2, 0), a(2, 1, 0), a(3, 0, 0) };
   }
 }
 
