@@ -28,6 +28,7 @@ TrackerOptions MakeOptions(vtkSurfaceTracker* f)
   o.fairing.iterations = f->GetFairingIterations();
   o.fairing.stiffness = f->GetFairingStiffness();
   o.fairing.adaptiveStiffness = f->GetAdaptiveStiffness();
+  o.fairing.projection = static_cast<surftrack::FairingProjection>(f->GetFairingProjection());
   // One property for both: every Newton projection of the step and of the fairing.
   o.fairing.projectionIterations = f->GetProjectionIterations();
   o.projection.iterations = f->GetProjectionIterations();

@@ -50,6 +50,10 @@ static_assert(Same(vtkSurfaceTracker::NORMAL_VELOCITY, surftrack::VelocityMethod
 static_assert(Same(vtkSurfaceTracker::KANATANI, surftrack::CurvatureFormula::Kanatani) &&
     Same(vtkSurfaceTracker::BELYAEV, surftrack::CurvatureFormula::Belyaev),
   "vtkSurfaceTracker::CurvatureFormulas must match surftrack::CurvatureFormula");
+static_assert(Same(vtkSurfaceTracker::PROJECT_EACH_PASS, surftrack::FairingProjection::EachPass) &&
+    Same(vtkSurfaceTracker::PROJECT_ONCE, surftrack::FairingProjection::Once) &&
+    Same(vtkSurfaceTracker::PROJECT_NEWTON_STEP, surftrack::FairingProjection::NewtonStep),
+  "vtkSurfaceTracker::FairingProjections must match surftrack::FairingProjection");
 static_assert(Same(vtkSurfaceTracker::TRACKED, surftrack::VertexStatus::Tracked) &&
     Same(vtkSurfaceTracker::OUTSIDE_GRID, surftrack::VertexStatus::OutsideGrid) &&
     Same(vtkSurfaceTracker::DEGENERATE, surftrack::VertexStatus::Degenerate) &&
@@ -131,6 +135,7 @@ vtkSurfaceTracker::vtkSurfaceTracker()
   this->FairingIterations = defaults.fairing.iterations;
   this->FairingStiffness = defaults.fairing.stiffness;
   this->AdaptiveStiffness = defaults.fairing.adaptiveStiffness;
+  this->FairingProjection = static_cast<int>(defaults.fairing.projection);
   this->ProjectionIterations = defaults.projection.iterations; // also the fairing's
   this->Remeshing = defaults.remeshing.enabled;
   this->TargetEdgeLength = defaults.remeshing.targetEdgeLength;
@@ -688,6 +693,7 @@ void vtkSurfaceTracker::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FairingIterations: " << this->FairingIterations << "\n";
   os << indent << "FairingStiffness: " << this->FairingStiffness << "\n";
   os << indent << "AdaptiveStiffness: " << this->AdaptiveStiffness << "\n";
+  os << indent << "FairingProjection: " << this->FairingProjection << "\n";
   os << indent << "ProjectionIterations: " << this->ProjectionIterations << "\n";
   os << indent << "StartTime: " << this->StartTime << "\n";
   os << indent << "NeighbourhoodRadius: " << this->NeighbourhoodRadius << "\n";

@@ -28,7 +28,8 @@
  *  4. Time stepping: explicit midpoint rule, then Newton projection onto the surface of frame n+1
  *     (paper Eq. 12).
  *  5. Fairing (paper Sec. 3.4): FairingIterations passes of one-ring springs with the initial edge
- *     lengths in the tangent plane, each followed by projection.
+ *     lengths in the tangent plane, put back onto the surface as FairingProjection says (after
+ *     each pass, the paper's; one Newton step per pass; or once after the last pass).
  *
  * Time: UpdateTimeStep(t) gives the mesh advected from StartTime through every frame up to the
  * last time step <= t (the filter asks its input for each frame in turn with CONTINUE_EXECUTING).
@@ -99,6 +100,12 @@ public:
   {
     KANATANI = 0, ///< paper Eq. 9
     BELYAEV = 1   ///< paper Appendix A.2
+  };
+  enum FairingProjections
+  {
+    PROJECT_EACH_PASS = 0,  ///< the paper's: a Newton projection after every fairing pass
+    PROJECT_ONCE = 1,       ///< the passes in the tangent planes, one projection after the last
+    PROJECT_NEWTON_STEP = 2 ///< one Newton step per pass, its gradient the next tangent plane
   };
   /// Values of the Status point array.
   enum VertexStatus
@@ -232,6 +239,21 @@ public:
   ///@}
 
   ///@{
+  /// When fairing puts its vertices back onto the surface: after every pass (PROJECT_EACH_PASS,
+  /// the paper's scheme, about three field evaluations per vertex and pass); by one Newton step
+  /// per pass, whose gradient gives the next pass its tangent plane, and a projection after the
+  /// last (PROJECT_NEWTON_STEP, about 1.2 evaluations per vertex and pass, the paper's errors on
+  /// its scenes but worse labels on an SPH fluid); or once after the last pass, every pass moving
+  /// the vertices in their tangent planes at the start of fairing (PROJECT_ONCE, about four
+  /// evaluations per vertex in all, slightly different results). Default PROJECT_EACH_PASS.
+  vtkSetClampMacro(FairingProjection, int, PROJECT_EACH_PASS, PROJECT_NEWTON_STEP);
+  vtkGetMacro(FairingProjection, int);
+  void SetFairingProjectionToEachPass() { this->SetFairingProjection(PROJECT_EACH_PASS); }
+  void SetFairingProjectionToOnce() { this->SetFairingProjection(PROJECT_ONCE); }
+  void SetFairingProjectionToNewtonStep() { this->SetFairingProjection(PROJECT_NEWTON_STEP); }
+  ///@}
+
+  ///@{
   /// Newton iterations of each projection onto the surface (paper Eq. 12). Default 10.
   vtkSetClampMacro(ProjectionIterations, int, 1, 1000);
   vtkGetMacro(ProjectionIterations, int);
@@ -325,6 +347,7 @@ protected:
   int FairingIterations;
   double FairingStiffness;
   bool AdaptiveStiffness;
+  int FairingProjection;
   int ProjectionIterations;
   double NeighbourhoodRadius;
   double CompletionThreshold;

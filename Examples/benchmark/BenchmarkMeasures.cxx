@@ -84,11 +84,15 @@ bool UseBackend(const Backend& backend)
   return backend.name == vtkSMPTools::GetBackend();
 }
 
-TrackerOptions DefaultOptions(VelocityMethod method, int fairingIterations)
+TrackerOptions DefaultOptions(VelocityMethod method, int fairingIterations, int fairingProjection)
 {
   vtkNew<vtkSurfaceTracker> filter;
   filter->SetVelocityMethod(static_cast<int>(method));
   filter->SetFairingIterations(fairingIterations);
+  if (fairingProjection >= 0)
+  {
+    filter->SetFairingProjection(fairingProjection);
+  }
   return surftrack::adapter::MakeOptions(filter);
 }
 
@@ -159,8 +163,8 @@ std::vector<double> TimeFlyingEdges(const Frames& frames, int first, int last)
   return ms;
 }
 
-FilterRun TrackWithFilter(
-  const Frames& frames, VelocityMethod method, int fairingIterations, int warmup, int steps)
+FilterRun TrackWithFilter(const Frames& frames, VelocityMethod method, int fairingIterations,
+  int fairingProjection, int warmup, int steps)
 {
   FilterRun run;
   vtkSmartPointer<surftrack_common::TemporalImageSource> server = ServeFrames(frames);
@@ -168,6 +172,10 @@ FilterRun TrackWithFilter(
   tracker->SetInputConnection(server->GetOutputPort());
   tracker->SetVelocityMethod(static_cast<int>(method));
   tracker->SetFairingIterations(fairingIterations);
+  if (fairingProjection >= 0)
+  {
+    tracker->SetFairingProjection(fairingProjection);
+  }
   tracker->UpdateTimeStep(frames.times[0]); // the initial contour and projection
   for (int k = 1; k <= warmup + steps; ++k)
   {

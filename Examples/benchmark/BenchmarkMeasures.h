@@ -29,8 +29,10 @@ struct Backend
 /// Selects the backend (vtkSMPTools::SetBackend and Initialize); false when it is not built in.
 bool UseBackend(const Backend& backend);
 
-/// The options vtkSurfaceTracker gives the core with its defaults, the given method and fairing.
-surftrack::TrackerOptions DefaultOptions(surftrack::VelocityMethod method, int fairingIterations);
+/// The options vtkSurfaceTracker gives the core with its defaults, the given method and fairing
+/// (fairingProjection: a vtkSurfaceTracker::FairingProjections value, or < 0 for the default).
+surftrack::TrackerOptions DefaultOptions(
+  surftrack::VelocityMethod method, int fairingIterations, int fairingProjection = -1);
 
 /// Short method names: normal, total, curvature, rigid.
 const char* MethodName(surftrack::VelocityMethod method);
@@ -70,7 +72,7 @@ struct FilterRun
 /// them already sampled): each timed UpdateTimeStep is one step plus the filter's own per-frame
 /// work (the frame copied into the core's double grid, the output arrays).
 FilterRun TrackWithFilter(const Frames& frames, surftrack::VelocityMethod method,
-  int fairingIterations, int warmup, int steps);
+  int fairingIterations, int fairingProjection, int warmup, int steps);
 
 /// The machine's own 2-thread ceiling for this kind of work: GridField::Evaluate of order 1 at
 /// `points` (each `repeat` times) in one vtkSMPTools::For, nothing else (no allocation, no

@@ -70,7 +70,8 @@ struct Settings
   std::vector<Backend> backends = { { "Sequential", 1 }, { "STDThread", 1 }, { "STDThread", 2 } };
   int steps = -1;
   int warmup = 1;
-  int fairing = -1; ///< -1: 10, and curvature also with 0
+  int fairing = -1;           ///< -1: 10, and curvature also with 0
+  int fairingProjection = -1; ///< vtkSurfaceTracker::FairingProjections; -1: the default
   bool filter = true;
   bool fork = true;
   bool fullMatrix = false;
@@ -169,6 +170,11 @@ void DefineOptions(CommandLine& cl, Settings& s)
   cl.Integer("--fairing", "N", "fairing iterations of every run, and no unfaired curvature run",
       Bind(s.fairing), 0, 100000)
     .DefaultText("10, and curvature also with 0");
+  cl.Integer("--fairing-projection", "N",
+      "vtkSurfaceTracker::FairingProjection of every run: 0 each pass (the paper's), 1 once, "
+      "2 one Newton step per pass",
+      Bind(s.fairingProjection), 0, vtkSurfaceTracker::PROJECT_NEWTON_STEP)
+    .DefaultText("the filter's");
   cl.Flag("--no-filter", "skip the vtkSurfaceTracker runs (e.g. to profile MeshTracker::Step)",
     Bind(s.filter), false);
   cl.Flag("--no-fork",
@@ -297,8 +303,8 @@ std::vector<Row> RunConfig(const Settings& settings, const std::string& name)
       const bool rigid = spec.method == VelocityMethod::RigidCompletion;
       if (!starts.count(spec.Label()))
       {
-        starts[spec.Label()] = StartTracker(
-          frames.fields[0], points, triangles, DefaultOptions(spec.method, spec.fairing));
+        starts[spec.Label()] = StartTracker(frames.fields[0], points, triangles,
+          DefaultOptions(spec.method, spec.fairing, settings.fairingProjection));
       }
       const TrackRun run = Track(starts[spec.Label()], frames, warmup, steps, backend.threads);
 
@@ -337,7 +343,8 @@ std::vector<Row> RunConfig(const Settings& settings, const std::string& name)
       if (last && settings.filter && spec.fairing == 10 &&
         (spec.method == VelocityMethod::CurvatureInvariance || (rigid && everywhere)))
       {
-        const FilterRun filter = TrackWithFilter(frames, spec.method, spec.fairing, warmup, steps);
+        const FilterRun filter = TrackWithFilter(
+          frames, spec.method, spec.fairing, settings.fairingProjection, warmup, steps);
         r.filterMs = Median(filter.stepMs);
         r.filterOverFe = r.filterMs / fe;
         r.filterDiff = MaxDifference(filter.points, run.points);

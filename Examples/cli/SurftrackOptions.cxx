@@ -17,6 +17,9 @@ const Choices Methods =
 const Choices Scenes = ChoicesOf(vtkPaperSceneSource::GetSceneName, vtkPaperSceneSource::SCREW + 1);
 const Choices Formulas = { { "kanatani", vtkSurfaceTracker::KANATANI },
   { "belyaev", vtkSurfaceTracker::BELYAEV } };
+const Choices FairingProjections = { { "each-pass", vtkSurfaceTracker::PROJECT_EACH_PASS },
+  { "once", vtkSurfaceTracker::PROJECT_ONCE },
+  { "newton-step", vtkSurfaceTracker::PROJECT_NEWTON_STEP } };
 
 const char* const Description =
   "\n"
@@ -90,6 +93,10 @@ void DefineOptions(CommandLine& cl, Options& o)
     p(&T::SetFairingIterations, &T::GetFairingIterations), 0);
   cl.Real("--fairing-stiffness", "S", "spring stiffness, in [0, 1]",
     p(&T::SetFairingStiffness, &T::GetFairingStiffness), Bounds::In(0.0, 1.0));
+  cl.Choice("--fairing-projection", "NAME",
+    "back onto the surface after every fairing pass (each-pass, the paper's), once after the "
+    "last (once), or one Newton step per pass (newton-step)",
+    p(&T::SetFairingProjection, &T::GetFairingProjection), FairingProjections);
   cl.Flag("--adaptive-stiffness", "per-vertex stiffness S (1 - Determinacy)",
     p(&T::SetAdaptiveStiffness, &T::GetAdaptiveStiffness));
   cl.Flag("--remeshing", "remesh (the point and cell counts change; TrackedPointId)",

@@ -70,7 +70,7 @@ TRACKER_DEFAULTS = dict(
     SingularValueThreshold=_t.GetSingularValueThreshold(),
     NeighbourhoodRadius=_t.GetNeighbourhoodRadius(),
     CompletionThreshold=_t.GetCompletionThreshold(), RigidDamping=_t.GetRigidDamping(),
-    ProjectionIterations=_t.GetProjectionIterations())
+    FairingProjection=_t.GetFairingProjection(), ProjectionIterations=_t.GetProjectionIterations())
 del _t
 PAPER_WEIGHTS = dict(TotalVelocityWeight=1.0, CurvatureWeight=1.0, LevelSetWeight=1.0)
 

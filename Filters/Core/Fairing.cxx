@@ -3,6 +3,7 @@
 #include "Projection.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace surftrack
@@ -47,7 +48,67 @@ MeshRings BuildRings(
   return rings;
 }
 
-void FairMesh(const GridField& field, double iso, const MeshRings& rings,
+namespace
+{
+// The unit normal grad f / |grad f| at x; false where the field has none.
+bool UnitNormal(const GridField& field, const Vec3& x, Vec3& n)
+{
+  Jet jet;
+  if (!field.Evaluate(x, 1, jet))
+  {
+    return false;
+  }
+  const double gnorm = jet.g.norm();
+  if (!(gnorm > 0.0) || !std::isfinite(gnorm))
+  {
+    return false;
+  }
+  n = jet.g / gnorm;
+  return true;
+}
+
+// Steps 1 and 3 of one pass at vertex i (Fairing.h) without the projection: x_i moved the
+// fraction s of the way to its spring equilibrium among its neighbours in X, all projected onto
+// the plane through x_i with unit normal n. False (z untouched) when no neighbour counts.
+bool SpringMove(const GridField& field, const MeshRings& rings, const std::vector<Vec3>& X,
+  std::size_t i, const Vec3& n, double s, Vec3& z)
+{
+  const Vec3& x = X[i];
+  Vec3 y = Vec3::Zero();
+  int count = 0;
+  for (int e = rings.offsets[i]; e < rings.offsets[i + 1]; ++e)
+  {
+    const Vec3& xj = X[rings.neighbours[e]];
+    const Vec3 p = xj - (xj - x).dot(n) * n; // onto the tangent plane at x
+    const Vec3 d = x - p;
+    const double len = d.norm();
+    if (!(len > 0.0))
+    {
+      continue;
+    }
+    y += p + (rings.restLengths[e] / len) * d;
+    ++count;
+  }
+  if (count == 0)
+  {
+    return false;
+  }
+  // A vertex on a face of the grid's box (the mesh's boundary on a wall) moves within it.
+  z = MoveInBox(field, x, s * (y / count - x));
+  return true;
+}
+
+// True when the projection of a fairing move left z on the surface (or on the way to it).
+bool Projected(const GridField& field, double iso, const ProjectionLimits& limits, Vec3& z)
+{
+  const ProjectionResult pr =
+    ProjectOntoLevelSet(field, iso, z, limits.iterations, limits.tolerance, limits.maxStep);
+  return (pr == ProjectionResult::Converged || pr == ProjectionResult::NotConverged) &&
+    z.allFinite();
+}
+
+// The paper's scheme: the tangent plane at each pass's start, a projection at its end.
+void FairEachPass(const GridField& field, double iso, const MeshRings& rings,
   const std::vector<double>& strength, int iterations, const ProjectionLimits& projection,
   std::vector<Vec3>& X, const ParallelFor& parallelFor, const Distribution& distribution)
 {
@@ -55,49 +116,13 @@ void FairMesh(const GridField& field, double iso, const MeshRings& rings,
   for (int it = 0; it < iterations; ++it)
   {
     parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
-      Jet jet;
       for (std::size_t i = begin; i < end; ++i)
       {
-        const Vec3& x = X[i];
-        next[i] = x;
-        const int first = rings.offsets[i];
-        const int last = rings.offsets[i + 1];
-        if (!distribution.Owns(i) || !(strength[i] > 0.0) || first == last ||
-          !field.Evaluate(x, 1, jet))
-        {
-          continue;
-        }
-        const double gnorm = jet.g.norm();
-        if (!(gnorm > 0.0) || !std::isfinite(gnorm))
-        {
-          continue;
-        }
-        const Vec3 n = jet.g / gnorm;
-        Vec3 y = Vec3::Zero();
-        int count = 0;
-        for (int e = first; e < last; ++e)
-        {
-          const Vec3& xj = X[rings.neighbours[e]];
-          const Vec3 p = xj - (xj - x).dot(n) * n; // onto the tangent plane at x
-          const Vec3 d = x - p;
-          const double len = d.norm();
-          if (!(len > 0.0))
-          {
-            continue;
-          }
-          y += p + (rings.restLengths[e] / len) * d;
-          ++count;
-        }
-        if (count == 0)
-        {
-          continue;
-        }
-        // A vertex on a face of the grid's box (the mesh's boundary on a wall) moves within it.
-        Vec3 z = MoveInBox(field, x, strength[i] * (y / count - x));
-        const ProjectionResult pr = ProjectOntoLevelSet(
-          field, iso, z, projection.iterations, projection.tolerance, projection.maxStep);
-        if ((pr == ProjectionResult::Converged || pr == ProjectionResult::NotConverged) &&
-          z.allFinite())
+        next[i] = X[i];
+        Vec3 n, z;
+        if (distribution.Owns(i) && strength[i] > 0.0 && rings.offsets[i] != rings.offsets[i + 1] &&
+          UnitNormal(field, X[i], n) && SpringMove(field, rings, X, i, n, strength[i], z) &&
+          Projected(field, iso, projection, z))
         {
           next[i] = z;
         }
@@ -105,6 +130,83 @@ void FairMesh(const GridField& field, double iso, const MeshRings& rings,
     });
     std::swap(X, next);
     distribution.Sync({ Entries(X) });
+  }
+}
+
+// Once and NewtonStep: the tangent planes at the start; each pass moves the vertices in them
+// (Once), or ends with one Newton step whose gradient gives the next plane (NewtonStep); one
+// projection after the last pass (vertices whose projection fails go back to the start).
+void FairThenProject(const GridField& field, double iso, const MeshRings& rings,
+  const std::vector<double>& strength, int iterations, bool newtonSteps,
+  const ProjectionLimits& projection, std::vector<Vec3>& X, const ParallelFor& parallelFor,
+  const Distribution& distribution)
+{
+  const std::vector<Vec3> start = X;
+  std::vector<Vec3> normal(X.size(), Vec3::Zero());
+  std::vector<char> moving(X.size(), 0);
+  parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      moving[i] = distribution.Owns(i) && strength[i] > 0.0 &&
+        rings.offsets[i] != rings.offsets[i + 1] && UnitNormal(field, X[i], normal[i]);
+    }
+  });
+  std::vector<Vec3> next(X.size());
+  for (int it = 0; it < iterations; ++it)
+  {
+    parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        next[i] = X[i];
+        Vec3 z, g;
+        if (!moving[i] || !SpringMove(field, rings, X, i, normal[i], strength[i], z))
+        {
+          continue;
+        }
+        if (!newtonSteps)
+        {
+          next[i] = z;
+          continue;
+        }
+        const ProjectionResult pr =
+          ProjectOntoLevelSet(field, iso, z, 1, projection.tolerance, projection.maxStep, &g);
+        if ((pr == ProjectionResult::Converged || pr == ProjectionResult::NotConverged) &&
+          z.allFinite())
+        {
+          next[i] = z;
+          normal[i] = g.normalized();
+        }
+      }
+    });
+    std::swap(X, next);
+    distribution.Sync({ Entries(X) });
+  }
+  parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      if (moving[i] && !Projected(field, iso, projection, X[i]))
+      {
+        X[i] = start[i];
+      }
+    }
+  });
+  distribution.Sync({ Entries(X) });
+}
+}
+
+void FairMesh(const GridField& field, double iso, const MeshRings& rings,
+  const std::vector<double>& strength, int iterations, FairingProjection scheme,
+  const ProjectionLimits& projection, std::vector<Vec3>& X, const ParallelFor& parallelFor,
+  const Distribution& distribution)
+{
+  if (scheme == FairingProjection::EachPass)
+  {
+    FairEachPass(field, iso, rings, strength, iterations, projection, X, parallelFor, distribution);
+  }
+  else
+  {
+    FairThenProject(field, iso, rings, strength, iterations,
+      scheme == FairingProjection::NewtonStep, projection, X, parallelFor, distribution);
   }
 }
 }

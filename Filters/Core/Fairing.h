@@ -9,11 +9,24 @@
 //     (the minimiser of sum_j (|x - p_j| - L_ij)^2 satisfies x = y);
 //  3. move x_i a fraction s_i of the way to y (s_i = stiffness, or per-vertex strengths), and
 //     pull it back onto the surface with the Newton projection of paper Eq. 12.
+// That is the paper's scheme (FairingProjection::EachPass): about three evaluations of the field
+// per vertex and pass, one for the tangent plane and about two for the projection. The default,
+// FairingProjection::NewtonStep, ends each pass with one Newton step instead, takes the next
+// pass's tangent plane from the gradient of that step, and projects after the last pass: about
+// 1.2 evaluations per vertex and pass, and the paper's result to far below the fairing's own
+// displacement (the relaxed point is within the curvature times the square of the pass's move
+// of the surface, and one step takes it there to the square of that). FairingProjection::Once
+// takes each vertex's tangent plane once, at the start: every pass moves the vertices within
+// their own planes (step 3 without the projection; y lies in the plane), one projection after
+// the last pass; about 4 evaluations per vertex in all, and a result that differs from the
+// paper's by the curvature times the square of the whole fairing displacement.
+// docs/METHOD.md "Mesh fairing" has what each does to the experiments' errors.
 #ifndef SurfaceTracking_Fairing_h
 #define SurfaceTracking_Fairing_h
 
 #include "Parallel.h"
 #include "Projection.h"
+#include "TrackerOptions.h"
 
 #include <array>
 #include <vector>
@@ -36,14 +49,15 @@ MeshRings BuildRings(
 
 /// Fair the points X (#V) on the level set f = iso by `iterations` passes. strength (#V, each in
 /// [0,1]) is the fraction of the way each vertex moves toward its spring equilibrium per pass;
-/// vertices with strength 0 do not move. Each pass ends with a projection within `projection`;
-/// vertices whose projection fails stay where they were. Distributed (Partition.h): the owned
-/// vertices are faired, from ghosts synced by the caller before the first pass and here after
-/// each.
+/// vertices with strength 0 do not move. `scheme`: a projection within `projection` after each
+/// pass (vertices whose projection fails stay where they were for the pass), or one after the
+/// last (vertices whose projection fails stay where they were before fairing). Distributed
+/// (Partition.h): the owned vertices are faired, from ghosts synced by the caller before the
+/// first pass and here after each.
 void FairMesh(const GridField& field, double iso, const MeshRings& rings,
-  const std::vector<double>& strength, int iterations, const ProjectionLimits& projection,
-  std::vector<Vec3>& X, const ParallelFor& parallelFor = SerialFor,
-  const Distribution& distribution = Distribution());
+  const std::vector<double>& strength, int iterations, FairingProjection scheme,
+  const ProjectionLimits& projection, std::vector<Vec3>& X,
+  const ParallelFor& parallelFor = SerialFor, const Distribution& distribution = Distribution());
 }
 
 #endif

@@ -640,8 +640,8 @@ void MeshTracker::Fair(const GridField& f1, const ParallelFor& parallelFor)
   }
   const std::vector<Vec3> unfaired = this->X;
   const ProjectionLimits fairingLimits = StepLimits(f1, fairing.projectionIterations);
-  FairMesh(f1, this->Opt.iso, this->Ring, strength, fairing.iterations, fairingLimits, this->X,
-    parallelFor, this->Dist);
+  FairMesh(f1, this->Opt.iso, this->Ring, strength, fairing.iterations, fairing.projection,
+    fairingLimits, this->X, parallelFor, this->Dist);
   for (size_t i = 0; i < this->X.size(); ++i)
   {
     this->FairDisp[i] =

@@ -74,8 +74,8 @@ bool NoDirection(const GridField& field, double f, double iso, double gnorm)
     gnorm * field.MeanSpacing() < 1e-9 * scale;
 }
 
-ProjectionResult ProjectOntoLevelSet(
-  const GridField& field, double iso, Vec3& x, int maxIterations, double tolerance, double maxStep)
+ProjectionResult ProjectOntoLevelSet(const GridField& field, double iso, Vec3& x, int maxIterations,
+  double tolerance, double maxStep, Vec3* gradient)
 {
   Vec3 y = x;
   Jet jet;
@@ -143,6 +143,10 @@ ProjectionResult ProjectOntoLevelSet(
       faces |= FacesAt(field, y);
     }
     x = y;
+    if (gradient)
+    {
+      *gradient = jet.g;
+    }
     if (len <= tolerance)
     {
       return ProjectionResult::Converged;

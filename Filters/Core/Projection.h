@@ -58,8 +58,9 @@ enum class ProjectionResult
 /// (g without its components across the faces; a face is released where |g along the faces| <
 /// 0.1 |g| and the step leaves it inward); a step that would leave the box stops on it. Identical
 /// to the plain Newton iteration for a point inside the box whose steps stay inside.
-ProjectionResult ProjectOntoLevelSet(
-  const GridField& field, double iso, Vec3& x, int maxIterations, double tolerance, double maxStep);
+/// With `gradient`, the gradient of the last step taken goes there (untouched when none was).
+ProjectionResult ProjectOntoLevelSet(const GridField& field, double iso, Vec3& x, int maxIterations,
+  double tolerance, double maxStep, Vec3* gradient = nullptr);
 
 /// The arguments of ProjectOntoLevelSet that a caller works out once for many projections.
 struct ProjectionLimits

@@ -79,6 +79,20 @@ struct BandFlowOptions
   int coarseIterations = 1;    ///< iterations of that pass
 };
 
+/// When fairing puts its vertices back onto the surface (Fairing.h).
+enum class FairingProjection
+{
+  /// The paper's scheme: every pass ends with a Newton projection, and the next pass takes the
+  /// tangent plane at the projected point (about 3 field evaluations per vertex and pass).
+  EachPass = 0,
+  /// Every pass moves the vertices in their tangent planes at the start of fairing; one Newton
+  /// projection after the last pass (about 4 field evaluations per vertex for all passes).
+  Once = 1,
+  /// Every pass ends with one Newton step, whose gradient gives the next pass its tangent plane;
+  /// a projection after the last pass (about 1.2 evaluations per vertex and pass).
+  NewtonStep = 2
+};
+
 /// Mesh fairing after each step (Fairing.h, paper Sec. 3.4).
 struct FairingOptions
 {
@@ -88,8 +102,12 @@ struct FairingOptions
   /// When true, each vertex's fairing strength is stiffness * (1 - Determinacy): well-determined
   /// vertices are held, poorly determined ones follow their neighbours (paper's future work).
   bool adaptiveStiffness = false;
-  /// Newton iterations of the projection that ends each pass.
+  /// Newton iterations of each projection of the fairing.
   int projectionIterations = 10;
+  /// EachPass, the paper's. NewtonStep needs 2.5 times fewer evaluations of the field and gives
+  /// the paper's errors on the ball scenes, but carries the SPH scene's labels worse
+  /// (docs/METHOD.md "Mesh fairing").
+  FairingProjection projection = FairingProjection::EachPass;
 };
 
 /// Newton projection of the vertices onto the surface (paper Eq. 12).

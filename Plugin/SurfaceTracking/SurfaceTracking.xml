@@ -549,6 +549,26 @@
           (the paper's "variable spring constants"). Default off.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty command="SetFairingProjection"
+                         default_values="0"
+                         name="FairingProjection"
+                         number_of_elements="1"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry text="Each pass" value="0" />
+          <Entry text="Once" value="1" />
+          <Entry text="Newton step" value="2" />
+        </EnumerationDomain>
+        <Documentation>
+          When fairing puts its vertices back onto the surface: after every pass (Each pass,
+          the paper's scheme, about three field evaluations per vertex and pass); once after
+          the last pass, every pass moving the vertices in their tangent planes at the start of
+          fairing (Once, about four evaluations per vertex in all); or by one Newton step per
+          pass, whose gradient gives the next pass its tangent plane, and a projection after the
+          last (Newton step, about 1.2 evaluations per vertex and pass, the paper's errors on
+          its scenes but worse labels on an SPH fluid). Default Each pass.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty command="SetProjectionIterations"
                          default_values="10"
                          name="ProjectionIterations"
@@ -597,6 +617,7 @@
         <Property name="FairingIterations" />
         <Property name="FairingStiffness" />
         <Property name="AdaptiveStiffness" />
+        <Property name="FairingProjection" />
         <Property name="ProjectionIterations" />
       </PropertyGroup>
       <PropertyGroup label="Remeshing">

@@ -1,6 +1,6 @@
 # Core (VTK-free) numerics tests: link the plain C++ object library only.
 foreach (name IN ITEMS TestCoreDerivatives TestCoreCurvature TestCoreVelocity TestCoreRigidCompletion
-    TestCoreProjection TestCoreBandFlow)
+    TestCoreProjection TestCoreBandFlow TestCoreFairing)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE SurfaceTrackingCore)
   add_test(NAME Core.${name} COMMAND ${name})

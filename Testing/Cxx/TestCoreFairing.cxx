@@ -1,0 +1,138 @@
+// Fairing (Fairing.h): every projection scheme regularises a jittered mesh toward its rest
+// lengths and leaves it on the surface; on a plane, which is its own tangent plane, the schemes
+// agree to round-off; on a sphere they differ by far less than the fairing moves the vertices
+// (the curvature times the square of the displacement).
+#include "Fairing.h"
+
+#include "CoreTestUtilities.h"
+
+#include <algorithm>
+#include <random>
+
+using namespace surftrack;
+using surftrack_test::Check;
+using surftrack_test::CheckSmall;
+
+namespace
+{
+// A band of a latitude-longitude mesh (rows x cols, periodic in longitude), each point given by
+// place(row, col, jitter): jitter in (-1, 1)^2 moves it within its cell.
+struct Band
+{
+  std::vector<Vec3> regular, jittered;
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<double> strength; // 0 on the first and last rows (held), 0.5 inside
+};
+
+template <typename Place>
+Band MakeBand(int rows, int cols, Place place)
+{
+  Band b;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  for (int r = 0; r < rows; ++r)
+  {
+    for (int c = 0; c < cols; ++c)
+    {
+      b.regular.push_back(place(r, c, 0.0, 0.0));
+      const bool held = r == 0 || r == rows - 1;
+      b.jittered.push_back(held ? b.regular.back() : place(r, c, u(rng), u(rng)));
+      b.strength.push_back(held ? 0.0 : 0.5);
+    }
+  }
+  for (int r = 0; r + 1 < rows; ++r)
+  {
+    for (int c = 0; c < cols; ++c)
+    {
+      const int a = r * cols + c, bb = r * cols + (c + 1) % cols;
+      const int d = a + cols, e = bb + cols;
+      b.triangles.push_back({ a, bb, e });
+      b.triangles.push_back({ a, e, d });
+    }
+  }
+  return b;
+}
+
+// Mean |edge length - rest length| over the rings.
+double SpringError(const MeshRings& rings, const std::vector<Vec3>& X)
+{
+  double sum = 0.0;
+  for (size_t i = 0; i + 1 < rings.offsets.size(); ++i)
+  {
+    for (int e = rings.offsets[i]; e < rings.offsets[i + 1]; ++e)
+    {
+      sum += std::abs((X[rings.neighbours[e]] - X[i]).norm() - rings.restLengths[e]);
+    }
+  }
+  return sum / rings.neighbours.size();
+}
+
+// Largest first-order distance |f - iso| / |grad f| to the surface.
+double OffSurface(const GridField& field, const std::vector<Vec3>& X)
+{
+  double worst = 0.0;
+  Jet jet;
+  for (const Vec3& x : X)
+  {
+    field.Evaluate(x, 1, jet);
+    worst = std::max(worst, std::abs(jet.f) / jet.g.norm());
+  }
+  return worst;
+}
+
+double Largest(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
+{
+  double d = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+    d = std::max(d, (a[i] - b[i]).norm());
+  return d;
+}
+
+void TestScheme(const char* name, const GridField& field, const Band& band, double agreement)
+{
+  const MeshRings rings = BuildRings(band.regular, band.triangles);
+  const ProjectionLimits limits{ 10, 1e-12, 0.5 };
+  const double before = SpringError(rings, band.jittered);
+  std::vector<Vec3> each = band.jittered;
+  FairMesh(field, 0.0, rings, band.strength, 10, FairingProjection::EachPass, limits, each);
+  const double moved = Largest(each, band.jittered);
+  for (const FairingProjection scheme :
+    { FairingProjection::EachPass, FairingProjection::Once, FairingProjection::NewtonStep })
+  {
+    std::vector<Vec3> X = band.jittered;
+    FairMesh(field, 0.0, rings, band.strength, 10, scheme, limits, X);
+    const double apart = Largest(each, X);
+    std::printf("%s, scheme %d: spring error %.3e -> %.3e, off the surface %.1e, moved up to "
+                "%.3e, %.2e from each pass\n",
+      name, static_cast<int>(scheme), before, SpringError(rings, X), OffSurface(field, X), moved,
+      apart);
+    Check(SpringError(rings, X) < 0.5 * before, "fairing regularises", before);
+    CheckSmall(OffSurface(field, X), 1e-10, "fairing ends on the surface");
+    CheckSmall(apart, agreement * moved, "the schemes agree");
+  }
+}
+}
+
+int main()
+{
+  // A plane z = 0.1 + 0.2 x (its own tangent plane), and the unit sphere: both fields are
+  // reproduced exactly by the stencils (degree <= 2).
+  const Vec3 slope(-0.2, 0.0, 1.0);
+  const GridField plane =
+    surftrack_test::SampleField([&](const Vec3& p) { return slope.dot(p) - 0.1; }, 24, -1.5, 1.5);
+  const Band flat = MakeBand(10, 12, [&](int r, int c, double ju, double jv) {
+    const double x = -1.0 + (c + ju) / 6.0, y = -0.9 + (r + jv) / 5.0;
+    return Vec3(x, y, 0.1 + 0.2 * x);
+  });
+  TestScheme("plane", plane, flat, 1e-12);
+
+  const GridField sphere =
+    surftrack_test::SampleField([](const Vec3& p) { return p.squaredNorm() - 1.0; }, 24, -1.5, 1.5);
+  const Band band = MakeBand(12, 32, [](int r, int c, double ju, double jv) {
+    const double lat = (-55.0 + (r + jv) * 10.0) * M_PI / 180.0;
+    const double lon = (c + ju) * 2.0 * M_PI / 32;
+    return Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+  });
+  TestScheme("sphere", sphere, band, 0.05);
+  return surftrack_test::Finish("TestCoreFairing");
+}
