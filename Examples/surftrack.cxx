@@ -29,6 +29,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -260,6 +261,10 @@ int Run(int argc, char* argv[], MessageLog* log)
   else if (o.Threads == 1)
   {
     vtkSMPTools::SetBackend("Sequential");
+  }
+  else
+  {
+    surftrack_common::UseEveryCore();
   }
 
   const Inputs inputs = MakeInputs(o);

@@ -113,9 +113,10 @@ void DefineOptions(CommandLine& cl, Options& o)
     .DefaultText("the first");
   cl.Real("--end-time", "T", "last time step at or before T", Bind(o.EndTime))
     .DefaultText("the last");
-  cl.Integer("--threads", "N", "N threads, STDThread backend when N > 1 (vtkSMPTools)",
-      Bind(o.Threads), 1, 4096)
-    .DefaultText("VTK's default backend");
+  cl.Integer("--threads", "N",
+      "N threads, STDThread backend when N > 1, Sequential for 1 (vtkSMPTools)", Bind(o.Threads), 1,
+      4096)
+    .DefaultText("every core, STDThread, unless VTK_SMP_BACKEND_IN_USE is set");
 
   cl.Section("Output:");
   cl.Text("-o, --output", "DIR", "output folder, created if missing", Bind(o.Output));

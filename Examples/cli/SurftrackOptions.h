@@ -67,7 +67,7 @@ struct Options
   double StartTime = -std::numeric_limits<double>::infinity();
   double EndTime = std::numeric_limits<double>::infinity();
   int Every = 1;   ///< write every Every-th frame (and the last)
-  int Threads = 0; ///< 0: VTK's default SMP backend and thread count
+  int Threads = 0; ///< 0: STDThread on every core, unless VTK_SMP_BACKEND_IN_USE is set
   bool Quiet = false;
   std::string Output = "surftrack-out";
   bool Help = false;

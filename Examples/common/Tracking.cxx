@@ -13,11 +13,13 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkSurfaceTracker.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -172,5 +174,13 @@ ExactError::Distances ExactError::Measure(double t, vtkPolyData* mesh, bool addA
 double ExactError::Percent(double length) const
 {
   return 100.0 * length / this->Scene->GetBallRadius();
+}
+
+void UseEveryCore()
+{
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    vtkSMPTools::SetBackend("STDThread");
+  }
 }
 }

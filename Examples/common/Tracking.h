@@ -63,6 +63,11 @@ private:
   vtkSmartPointer<vtkPoints> Material;
   double R0[9], C0[3]; ///< the scene's motion at t0
 };
+
+/// vtkSMPTools on the machine's cores: the STDThread backend with its default thread count
+/// (every core, or VTK_SMP_MAX_THREADS), unless VTK_SMP_BACKEND_IN_USE chose a backend. The
+/// tracker's results do not depend on the backend or the thread count.
+void UseEveryCore();
 }
 
 #endif

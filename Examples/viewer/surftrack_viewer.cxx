@@ -14,6 +14,7 @@
 #include "CommandLine.h"
 #include "GlfwVtkWindow.h"
 #include "Messages.h"
+#include "Tracking.h"
 #include "TrackingView.h"
 #include "ViewerOptions.h"
 
@@ -205,6 +206,7 @@ int main(int argc, char* argv[])
     // Mesa's llvmpipe raises floating-point exceptions that are masked by default; a test
     // driver or a debugger that unmasks them would crash it (SIGFPE).
     vtkFloatingPointExceptions::Disable();
+    surftrack_common::UseEveryCore();
     // The window first: without a display, fail before the tracking's first frame.
     GlfwVtkWindow window(options.Width, options.Height, "surftrack_viewer", !options.Headless());
     TrackingView view(options, log);
