@@ -168,29 +168,35 @@ void PrintSummaries(const std::vector<Row>& rows, const std::vector<std::string>
 // The targets of the performance issue, measured (met / missed with the figures).
 void PrintTargets(const std::vector<Row>& rows, const std::string& firstBackend)
 {
-  std::cout << "\nTargets (curvature invariance + 10 fairing iterations unless stated):\n";
+  std::cout << "\nTargets (issue 13; the rest as in issue 5, with curvature invariance + 10 "
+               "fairing passes):\n";
   auto verdict = [](bool ok) { return ok ? "MET   " : "MISSED"; };
 
-  // 1. Tracker / Flying Edges on a 256^3 field.
+  // 1. Tracker / Flying Edges on a 256^3 field: the defaults <= 2 (aim 1), curvature
+  // invariance with 10 passes <= 1 (aim 0.5).
   for (const Row& r : rows)
   {
-    if (r.method == "curvature" && r.fairing == 10 && r.grid == 256 &&
+    const bool rigid = r.method == "rigid";
+    if ((rigid || r.method == "curvature") && r.fairing == 10 && r.grid == 256 &&
       r.config.find("-wide") == std::string::npos)
     {
-      std::cout << "  " << verdict(r.trackerOverFe <= 1.0)
-                << " step / Flying Edges <= 1.0 (aim 0.5) on " << r.config << ", " << r.backend
-                << ": " << Fixed(r.trackerOverFe, 2) << " (" << Fixed(r.msMedian, 1) << " / "
+      const double bound = rigid ? 2.0 : 1.0;
+      std::cout << "  " << verdict(r.trackerOverFe <= bound) << " " << r.method
+                << "+10 step / Flying Edges <= " << Fixed(bound, 1) << " (aim "
+                << Fixed(bound / 2, 1) << ") on " << r.config << ", " << r.backend << ": "
+                << Fixed(r.trackerOverFe, 2) << " (" << Fixed(r.msMedian, 1) << " / "
                 << Fixed(r.feMs, 1) << " ms)\n";
     }
   }
-  // 2. Throughput at 50k+ vertices, 2 threads.
+  // 2. Throughput of the defaults at 50k+ vertices, 2 threads.
   for (const Row& r : rows)
   {
-    if (r.method == "curvature" && r.fairing == 10 && r.vertices >= 50000 && r.threads == 2)
+    if (r.method == "rigid" && r.fairing == 10 && r.vertices >= 50000 && r.threads == 2)
     {
-      std::cout << "  " << verdict(r.vertexStepsPerSecond >= 2e6) << " >= 2 M vertex-steps/s at "
-                << r.vertices << " vertices (" << r.config << ", " << r.backend
-                << "): " << Fixed(r.vertexStepsPerSecond * 1e-6, 3) << " M\n";
+      std::cout << "  " << verdict(r.vertexStepsPerSecond >= 1.5e6)
+                << " >= 1.5 M vertex-steps/s (defaults) at " << r.vertices << " vertices ("
+                << r.config << ", " << r.backend << "): " << Fixed(r.vertexStepsPerSecond * 1e-6, 3)
+                << " M\n";
     }
   }
   // 3. Linear in vertices: time per vertex-step across grids of one scene (first backend).
