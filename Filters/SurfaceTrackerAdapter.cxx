@@ -28,7 +28,11 @@ TrackerOptions MakeOptions(vtkSurfaceTracker* f)
   o.fairing.iterations = f->GetFairingIterations();
   o.fairing.stiffness = f->GetFairingStiffness();
   o.fairing.adaptiveStiffness = f->GetAdaptiveStiffness();
-  o.fairing.projection = static_cast<surftrack::FairingProjection>(f->GetFairingProjection());
+  static_assert(vtkSurfaceTracker::PROJECT_EACH_PASS == int(FairingProjection::EachPass) &&
+      vtkSurfaceTracker::PROJECT_ONCE == int(FairingProjection::Once) &&
+      vtkSurfaceTracker::PROJECT_NEWTON_STEP == int(FairingProjection::NewtonStep),
+    "vtkSurfaceTracker::FairingProjections must match surftrack::FairingProjection");
+  o.fairing.projection = static_cast<FairingProjection>(f->GetFairingProjection());
   // One property for both: every Newton projection of the step and of the fairing.
   o.fairing.projectionIterations = f->GetProjectionIterations();
   o.projection.iterations = f->GetProjectionIterations();

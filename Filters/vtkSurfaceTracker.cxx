@@ -3,7 +3,6 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -23,7 +22,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 namespace
@@ -50,10 +48,6 @@ static_assert(Same(vtkSurfaceTracker::NORMAL_VELOCITY, surftrack::VelocityMethod
 static_assert(Same(vtkSurfaceTracker::KANATANI, surftrack::CurvatureFormula::Kanatani) &&
     Same(vtkSurfaceTracker::BELYAEV, surftrack::CurvatureFormula::Belyaev),
   "vtkSurfaceTracker::CurvatureFormulas must match surftrack::CurvatureFormula");
-static_assert(Same(vtkSurfaceTracker::PROJECT_EACH_PASS, surftrack::FairingProjection::EachPass) &&
-    Same(vtkSurfaceTracker::PROJECT_ONCE, surftrack::FairingProjection::Once) &&
-    Same(vtkSurfaceTracker::PROJECT_NEWTON_STEP, surftrack::FairingProjection::NewtonStep),
-  "vtkSurfaceTracker::FairingProjections must match surftrack::FairingProjection");
 static_assert(Same(vtkSurfaceTracker::TRACKED, surftrack::VertexStatus::Tracked) &&
     Same(vtkSurfaceTracker::OUTSIDE_GRID, surftrack::VertexStatus::OutsideGrid) &&
     Same(vtkSurfaceTracker::DEGENERATE, surftrack::VertexStatus::Degenerate) &&
