@@ -143,6 +143,13 @@ struct DistributedRun::ControllerCommunicator : public Communicator
     this->C->AllReduce(&value, &total, 1, vtkCommunicator::SUM_OP);
     return total;
   }
+  std::vector<long long> SumEach(const std::vector<long long>& values) override
+  {
+    std::vector<long long> sums(values.size());
+    this->C->AllReduce(
+      values.data(), sums.data(), static_cast<vtkIdType>(values.size()), vtkCommunicator::SUM_OP);
+    return sums;
+  }
   std::vector<long long> AllGather(const std::vector<long long>& values) override
   {
     std::vector<long long> all(values.size() * this->Size());

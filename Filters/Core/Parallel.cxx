@@ -36,22 +36,26 @@ double KthSmallest(std::vector<double>& values, long long k, const Distribution&
   std::vector<std::uint64_t> keys(values.size());
   std::transform(values.begin(), values.end(), keys.begin(), OrderKey);
   std::sort(keys.begin(), keys.end());
-  // The smallest key with more than k values at or below it, over all processes: the same
-  // bisection on every process, since each step depends only on the sums.
-  std::uint64_t lo = 0, hi = std::numeric_limits<std::uint64_t>::max();
-  while (lo < hi)
+  // The smallest key with more than k values at or below it, over all processes, a byte at a
+  // time from the top: the same choices on every process, since each depends only on the sums.
+  // Invariant: at most k values lie below `lo`.
+  std::uint64_t lo = 0;
+  std::vector<long long> atOrBelow(256);
+  for (int shift = 56; shift >= 0; shift -= 8)
   {
-    const std::uint64_t mid = lo + (hi - lo) / 2;
-    const long long below =
-      static_cast<long long>(std::upper_bound(keys.begin(), keys.end(), mid) - keys.begin());
-    if (distribution.Sum(below) > k)
+    for (std::uint64_t d = 0; d < 256; ++d)
     {
-      hi = mid;
+      const std::uint64_t last = lo + ((d + 1) << shift) - 1; // wraps to the top for the last
+      atOrBelow[d] =
+        static_cast<long long>(std::upper_bound(keys.begin(), keys.end(), last) - keys.begin());
     }
-    else
+    const std::vector<long long> total = distribution.Sums(atOrBelow);
+    std::uint64_t d = 0;
+    while (d < 255 && !(total[d] > k))
     {
-      lo = mid + 1;
+      ++d;
     }
+    lo += d << shift;
   }
   return FromOrderKey(lo);
 }

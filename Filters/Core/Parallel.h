@@ -52,6 +52,9 @@ struct Distribution
   std::function<void(const std::vector<VertexArray>&)> sync;
   /// The sum of a count over all processes.
   std::function<long long(long long)> sum;
+  /// The element-wise sums of counts over all processes (the same count of counts on each;
+  /// unset: one Sum per element).
+  std::function<std::vector<long long>(const std::vector<long long>&)> sums;
 
   bool Owns(std::size_t i) const { return this->owned.empty() || this->owned[i]; }
   bool Distributed() const { return static_cast<bool>(this->sync); }
@@ -63,12 +66,24 @@ struct Distribution
     }
   }
   long long Sum(long long count) const { return this->sum ? this->sum(count) : count; }
+  std::vector<long long> Sums(std::vector<long long> counts) const
+  {
+    if (this->sums)
+    {
+      return this->sums(counts);
+    }
+    for (long long& c : counts)
+    {
+      c = this->Sum(c);
+    }
+    return counts;
+  }
 };
 
 /// The k-th smallest (0-based) of the values of all processes (each passes its own, which it
 /// may reorder), exactly as std::nth_element on their union would give: k < Sum(values.size()).
-/// One process: nth_element; several: bisection on the values' 64-bit order keys, one Sum per
-/// bit. Values must not be NaN.
+/// One process: nth_element; several: a radix selection on the values' 64-bit order keys, a
+/// byte at a time (8 rounds of one Sums of 256 counts). Values must not be NaN.
 double KthSmallest(std::vector<double>& values, long long k, const Distribution& distribution);
 }
 

@@ -458,12 +458,24 @@ void PartitionedMesh::Sync(const std::vector<VertexArray>& arrays)
   }
 }
 
+std::vector<long long> Communicator::SumEach(const std::vector<long long>& values)
+{
+  const std::vector<long long> all = this->AllGather(values);
+  std::vector<long long> sums(values.size(), 0);
+  for (size_t i = 0; i < all.size(); ++i)
+  {
+    sums[i % values.size()] += all[i];
+  }
+  return sums;
+}
+
 Distribution PartitionedMesh::MakeDistribution()
 {
   Distribution d;
   d.owned = this->Own;
   d.sync = [this](const std::vector<VertexArray>& arrays) { this->Sync(arrays); };
   d.sum = [this](long long value) { return this->C.Sum(value); };
+  d.sums = [this](const std::vector<long long>& values) { return this->C.SumEach(values); };
   return d;
 }
 

@@ -37,6 +37,9 @@ public:
   virtual long long Sum(long long value) = 0;
   /// Every process's values (the same count on each), concatenated in rank order.
   virtual std::vector<long long> AllGather(const std::vector<long long>& values) = 0;
+  /// The element-wise sums of values over all processes (the same count on each); by default
+  /// from AllGather.
+  virtual std::vector<long long> SumEach(const std::vector<long long>& values);
 };
 
 /// The boxes of grid cells the processes own: box[r] = { lo_x, hi_x, lo_y, hi_y, lo_z, hi_z },
