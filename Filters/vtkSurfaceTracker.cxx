@@ -249,9 +249,8 @@ int vtkSurfaceTracker::RequestUpdateExtent(
     in.Piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
       ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
       : 0;
-    // Remeshing and topology change are not distributed (a split, collapse or flip near a piece
-    // boundary needs an agreed order): those runs gather.
-    in.Controller = this->Remeshing || this->TopologyChange
+    // Remeshing, topology change and band flow are not distributed: those runs gather.
+    in.Controller = this->NotDistributed()
       ? nullptr
       : surftrack::adapter::PieceController(in.Piece, in.NumberOfPieces);
     if (static_cast<bool>(in.Controller) != static_cast<bool>(in.Run))
@@ -443,8 +442,8 @@ int vtkSurfaceTracker::RequestData(
     // Said once per tracking run and number of pieces.
     vtkWarningMacro(<< "the output is asked for in " << in.NumberOfPieces
                     << " pieces, and distributed tracking does not support this configuration"
-                    << (this->Remeshing || this->TopologyChange
-                           ? " (remeshing and topology change are not distributed)"
+                    << (this->NotDistributed()
+                           ? " (remeshing, topology change and band flow are not distributed)"
                            : "")
                     << ": piece 0 reads the whole field and tracks the whole mesh, the other "
                        "pieces are empty (docs/PARALLEL.md)");

@@ -365,6 +365,13 @@ private:
   // track), step to it, and write the output.
   bool StartTracking(vtkImageData* image, vtkDataArray* scalars, vtkPolyData* surface);
   bool StartDistributed(vtkImageData* image, vtkDataArray* scalars, vtkPolyData* surface);
+  // Options whose runs gather onto piece 0 instead of running distributed (docs/PARALLEL.md):
+  // remeshing and topology change (splits, collapses and flips near a piece boundary need an
+  // agreed order), band flow (its fits are per vertex of the whole mesh, not synced).
+  bool NotDistributed() const
+  {
+    return this->Remeshing || this->TopologyChange || this->VelocityMethod == BAND_FLOW;
+  }
   void Started();
   void AdvanceTracking();
   void FillOutput(vtkPolyData* output, vtkInformation* outInfo);

@@ -3,8 +3,8 @@ global controller is ParaView's vtkMPIController): on each rank a vtkSurfaceTrac
 PVD reader class asks for its piece (UpdateTimeStep(t, rank, N, 0)); the pieces are sent to rank 0
 through the controller, which compares their union with a serial run of its own (piece 0 of 1):
 the same number of points, every point within 1e-9, every point array equal; every rank checks
-that it tracked distributed (not gathered), and that with topology change on the rotation
-gathers onto piece 0 instead.
+that it tracked distributed (not gathered), and that with topology change or band flow the
+rotation gathers onto piece 0 instead.
 
 Usage: mpirun -np N pvbatch --symmetric TestParallelController.py SCENE [SCENE ...]"""
 import os
@@ -45,16 +45,17 @@ for name in sys.argv[1:]:
         failures.append('%s: rank %d did not track distributed' % (name, rank))
     piece = vtkPolyData()
     piece.DeepCopy(tracker.GetOutput())
-    if name == 'rotation':
-        # Topology change is not distributed: the run gathers onto piece 0 (with the warning).
+    for option in (('SetTopologyChange', True), ('SetVelocityMethod', 4)) if name == 'rotation' \
+            else ():
+        # Topology change and band flow are not distributed: the run gathers onto piece 0.
         gathered = vtkSurfaceTracker()
         gathered.SetInputConnection(field.GetOutputPort())
-        gathered.SetTopologyChange(True)
+        getattr(gathered, option[0])(option[1])
         gathered.UpdateTimeStep(times[1], rank, ranks, 0)
         n = gathered.GetOutput().GetNumberOfPoints()
         if gathered.GetDistributed() or (n == 0) != (rank != 0):
-            failures.append('%s with topology change: rank %d distributed %d, %d points'
-                            % (name, rank, gathered.GetDistributed(), n))
+            failures.append('%s with %s: rank %d distributed %d, %d points'
+                            % (name, option[0], rank, gathered.GetDistributed(), n))
     if rank != 0:
         controller.Send(piece, 0, TAG)
         continue
