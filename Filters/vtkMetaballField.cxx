@@ -15,6 +15,7 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -170,6 +171,7 @@ std::string ResolveGrid(const double requested[6], const double* support, double
 struct Particle
 {
   double Center[3];
+  double Radius2;
   double InvRadius2;
   double Weight;
   int Lo[3];
@@ -225,6 +227,7 @@ std::vector<Particle> GatherParticles(vtkPointSet* input, double defaultRadius,
                                    : skipped.BadWeight);
       continue;
     }
+    p.Radius2 = sigma * sigma;
     p.InvRadius2 = 1.0 / (sigma * sigma);
     bool meetsExtent = true;
     for (int a = 0; a < 3; ++a)
@@ -279,15 +282,21 @@ struct SampleSlices
             continue;
           }
           double* row = slice + (j - this->Extent[2]) * nx - this->Extent[0];
-          for (int i = p.Lo[0]; i <= p.Hi[0]; ++i)
+          // Only the row's points within the support (widened by a cell against round-off); a
+          // point outside adds w * 0 = +-0, which leaves a sum that started at +0 unchanged,
+          // so the loop needs no branch and vectorises.
+          const double half = std::sqrt(std::max(0.0, p.Radius2 - dyz2));
+          const double x0 = this->Origin[0] - p.Center[0];
+          const int lo =
+            std::max(p.Lo[0], static_cast<int>(std::floor((-half - x0) / this->Spacing[0])) - 1);
+          const int hi =
+            std::min(p.Hi[0], static_cast<int>(std::ceil((half - x0) / this->Spacing[0])) + 1);
+          for (int i = lo; i <= hi; ++i)
           {
             const double dx = this->Origin[0] + i * this->Spacing[0] - p.Center[0];
             const double r2 = (dx * dx + dyz2) * p.InvRadius2;
-            if (r2 < 1.0)
-            {
-              const double s = 1.0 - r2;
-              row[i] += p.Weight * s * s * s;
-            }
+            const double s = std::max(0.0, 1.0 - r2);
+            row[i] += p.Weight * s * s * s;
           }
         }
       }
@@ -306,6 +315,9 @@ struct vtkMetaballField::Internals
 {
   double Origin[3] = { 0.0, 0.0, 0.0 };
   double Spacing[3] = { 1.0, 1.0, 1.0 };
+  // The last output's samples, reused for the next frame when nobody else holds them (a fresh
+  // array's first touch, page faults in the kernel, costs more than sampling at 256^3).
+  vtkSmartPointer<vtkDoubleArray> Samples;
 
   bool CacheValid = false;
   vtkAlgorithm* Producer = nullptr;
@@ -525,10 +537,22 @@ int vtkMetaballField::RequestData(
   output->SetOrigin(origin);
   output->SetSpacing(spacing);
 
-  vtkNew<vtkDoubleArray> field;
-  field->SetName("Metaball");
+  vtkSmartPointer<vtkDoubleArray>& field = this->Internal->Samples;
+  // Held by this filter, and perhaps still by the output it is about to replace.
+  const int owners = 1 + (field && output->GetPointData()->GetScalars() == field.GetPointer());
+  if (!field || field->GetReferenceCount() > owners)
+  {
+    field = vtkSmartPointer<vtkDoubleArray>::New();
+    field->SetName("Metaball");
+  }
   field->SetNumberOfTuples(output->GetNumberOfPoints());
+  field->Modified();
   output->GetPointData()->SetScalars(field);
+  double* values = field->GetPointer(0);
+  if (this->GetReleaseDataFlag() || vtkDataObject::GetGlobalReleaseDataFlag())
+  {
+    field = nullptr; // the output alone owns it, and frees it with its data
+  }
   if (output->GetNumberOfPoints() == 0)
   {
     return 1;
@@ -601,7 +625,7 @@ int vtkMetaballField::RequestData(
   }
 
   SampleSlices sampler{ particles, sliceOffsets, sliceParticles, extent, origin, spacing,
-    this->Threshold, field->GetPointer(0) };
+    this->Threshold, values };
   vtkSMPTools::For(0, nz, sampler);
   return 1;
 }

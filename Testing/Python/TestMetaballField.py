@@ -74,6 +74,22 @@ def metaball_at(x, centres, radii, weights, threshold):
     return total - threshold
 
 
+def rotation_field():
+    """The paper's rotation scene (12 frames, one revolution) through a 30x31x20 field."""
+    source = vtkPaperSceneSource()
+    source.SetSceneToRotation()
+    source.SetFramesPerRevolution(12)
+    source.SetRevolutions(1.0)
+    bounds = [0.0] * 6
+    source.GetSuggestedBounds(bounds)
+    field = vtkMetaballField()
+    field.SetInputConnection(source.GetOutputPort())
+    field.SetModelBounds(bounds)
+    field.SetSampleDimensions(30, 31, 20)
+    field.SetThreshold(source.GetSuggestedThreshold())
+    return source, field
+
+
 def values(image):
     return vtk_to_numpy(image.GetPointData().GetArray("Metaball")).copy()
 
@@ -384,17 +400,7 @@ class TestMetaballField(unittest.TestCase):
         self.assertTrue(any("Automatic bounds" in w for w in log.warnings), log.warnings)
 
     def test_temporal_input_moves_the_field(self):
-        source = vtkPaperSceneSource()
-        source.SetSceneToRotation()
-        source.SetFramesPerRevolution(12)
-        source.SetRevolutions(1.0)
-        bounds = [0.0] * 6
-        source.GetSuggestedBounds(bounds)
-        field = vtkMetaballField()
-        field.SetInputConnection(source.GetOutputPort())
-        field.SetModelBounds(bounds)
-        field.SetSampleDimensions(30, 31, 20)
-        field.SetThreshold(source.GetSuggestedThreshold())
+        source, field = rotation_field()
         field.UpdateInformation()
         steps = field.GetOutputInformation(0).Get(vtkStreamingDemandDrivenPipeline.TIME_STEPS())
         self.assertEqual(len(steps), 13)
@@ -423,6 +429,30 @@ class TestMetaballField(unittest.TestCase):
                 rtol=0, atol=TOL)
         # The field really moves (a 90 degree turn of a 3-fold symmetric blob is no symmetry).
         self.assertGreater(np.max(np.abs(fields[0.25] - fields[0.0])), 0.1)
+
+    def test_next_frame_never_overwrites_an_array_still_held(self):
+        # The filter reuses its last output's array for the next frame when nobody else holds
+        # it: an array kept downstream must keep its frame, and a reused one must hold exactly
+        # what a fresh filter computes.
+        def fresh(t):
+            source, field = rotation_field()
+            field.UpdateTimeStep(t)
+            return values(field.GetOutput())
+
+        for release in (False, True):
+            source, field = rotation_field()
+            field.SetReleaseDataFlag(release)
+            field.UpdateTimeStep(0.0)
+            held = field.GetOutput().GetPointData().GetArray("Metaball")
+            first = vtk_to_numpy(held).copy()
+            field.UpdateTimeStep(0.25)
+            self.assertTrue(np.array_equal(vtk_to_numpy(held), first))
+            self.assertTrue(np.array_equal(values(field.GetOutput()), fresh(0.25)))
+            del held
+            for t in (0.37, 0.5, 0.0):
+                field.UpdateTimeStep(t)
+                self.assertTrue(np.array_equal(values(field.GetOutput()), fresh(t)), (release, t))
+            self.assertTrue(np.array_equal(values(field.GetOutput()), first))
 
 
 def poly_centres(poly):
