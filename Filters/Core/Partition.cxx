@@ -53,6 +53,10 @@ public:
     {
       throw std::runtime_error("Partition: a message is shorter than its contents");
     }
+    if (n == 0)
+    {
+      return; // an empty vector's data() may be null, which memcpy must not get
+    }
     std::memcpy(data, this->Buffer.data() + this->Pos, n);
     this->Pos += n;
   }

@@ -41,6 +41,10 @@ void PackPoints(
   char* p = out.data();
   std::memcpy(p, &n, sizeof(n));
   p += sizeof(n);
+  if (n == 0)
+  {
+    return; // an empty vector's data() may be null, which memcpy must not get
+  }
   std::memcpy(p, ids.data(), n * sizeof(GlobalId));
   p += n * sizeof(GlobalId);
   std::memcpy(p, points.data(), n * sizeof(Vec3));
@@ -55,6 +59,10 @@ void UnpackPoints(
   const size_t first = ids.size();
   ids.resize(first + n);
   points.resize(first + n);
+  if (n == 0)
+  {
+    return;
+  }
   std::memcpy(ids.data() + first, p, n * sizeof(GlobalId));
   p += n * sizeof(GlobalId);
   std::memcpy(points.data() + first, p, n * sizeof(Vec3));

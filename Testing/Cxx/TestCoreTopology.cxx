@@ -32,6 +32,7 @@
 #include <cstdio>
 #include <numeric>
 #include <set>
+#include <unordered_map>
 
 using surftrack::GridField;
 using surftrack::Vec3;
@@ -190,6 +191,9 @@ surftrack::SurfaceMesh Start(double a, bool spheres)
     m.pointChannels[c].values.insert(m.pointChannels[c].values.end(),
       r.pointChannels[c].values.begin(), r.pointChannels[c].values.end());
   }
+  // Per-vertex flags are #V or empty: the right sphere's follow the left's.
+  m.locked.insert(m.locked.end(), r.locked.begin(), r.locked.end());
+  m.unprojected.insert(m.unprojected.end(), r.unprojected.begin(), r.unprojected.end());
   m.ids.clear();
   m.nextId = 0;
   return m;
@@ -211,6 +215,11 @@ void Run(const char* name, double a, bool spheres, Field fieldKind, bool expectC
   }
   const surftrack::SurfaceMesh old = m;
   const std::vector<Vec3>& given = old.points;
+  std::unordered_map<std::int64_t, size_t> givenOf;
+  for (size_t i = 0; i < old.ids.size(); ++i)
+  {
+    givenOf[old.ids[i]] = i;
+  }
   const GridField field = Sample(a, fieldKind);
   const double h = field.MeanSpacing();
   const size_t before = m.points.size();
@@ -272,7 +281,8 @@ void Run(const char* name, double a, bool spheres, Field fieldKind, bool expectC
     const double e = std::abs(m.pointChannels[1].values[i] - (p[0] + 2.0 * p[1] - p[2]));
     worstLinear = std::max(worstLinear, e);
     fresh += m.ids[i] >= firstNew;
-    if (m.ids[i] < firstNew && m.points[i] == given[m.ids[i]])
+    const auto kept = givenOf.find(m.ids[i]); // ids are persistent, not indices
+    if (m.ids[i] < firstNew && kept != givenOf.end() && m.points[i] == given[kept->second])
     {
       worstKept = std::max(worstKept, e); // a vertex the change did not touch
     }
