@@ -101,6 +101,12 @@ const char* MethodName(VelocityMethod method)
   return vtkSurfaceTracker::GetVelocityMethodName(static_cast<int>(method));
 }
 
+VelocityMethod DefaultMethod()
+{
+  vtkNew<vtkSurfaceTracker> filter;
+  return static_cast<VelocityMethod>(filter->GetVelocityMethod());
+}
+
 MeshTracker StartTracker(const GridField& frame0, const std::vector<Vec3>& points,
   const std::vector<std::array<int, 3>>& triangles, const TrackerOptions& options)
 {

@@ -34,8 +34,11 @@ bool UseBackend(const Backend& backend);
 surftrack::TrackerOptions DefaultOptions(
   surftrack::VelocityMethod method, int fairingIterations, int fairingProjection = -1);
 
-/// Short method names: normal, total, curvature, rigid.
+/// Short method names: normal, total, curvature, rigid, band.
 const char* MethodName(surftrack::VelocityMethod method);
+
+/// vtkSurfaceTracker's default velocity method (the one the targets speak of).
+surftrack::VelocityMethod DefaultMethod();
 
 /// The tracker started on frame 0 as vtkSurfaceTracker starts it (the module's SMPFor and point
 /// locator search): the mesh projected onto it, and for RigidCompletion the neighbourhoods.

@@ -166,7 +166,8 @@ void PrintSummaries(const std::vector<Row>& rows, const std::vector<std::string>
 }
 
 // The targets of the performance issue, measured (met / missed with the figures).
-void PrintTargets(const std::vector<Row>& rows, const std::string& firstBackend)
+void PrintTargets(
+  const std::vector<Row>& rows, const std::string& firstBackend, const std::string& defaults)
 {
   std::cout << "\nTargets (issue 13; the rest as in issue 5, with curvature invariance + 10 "
                "fairing passes):\n";
@@ -176,11 +177,11 @@ void PrintTargets(const std::vector<Row>& rows, const std::string& firstBackend)
   // invariance with 10 passes <= 1 (aim 0.5).
   for (const Row& r : rows)
   {
-    const bool rigid = r.method == "rigid";
-    if ((rigid || r.method == "curvature") && r.fairing == 10 && r.grid == 256 &&
+    const bool isDefault = r.method == defaults;
+    if ((isDefault || r.method == "curvature") && r.fairing == 10 && r.grid == 256 &&
       r.config.find("-wide") == std::string::npos)
     {
-      const double bound = rigid ? 2.0 : 1.0;
+      const double bound = isDefault ? 2.0 : 1.0;
       std::cout << "  " << verdict(r.trackerOverFe <= bound) << " " << r.method
                 << "+10 step / Flying Edges <= " << Fixed(bound, 1) << " (aim "
                 << Fixed(bound / 2, 1) << ") on " << r.config << ", " << r.backend << ": "
@@ -191,7 +192,7 @@ void PrintTargets(const std::vector<Row>& rows, const std::string& firstBackend)
   // 2. Throughput of the defaults at 50k+ vertices, 2 threads.
   for (const Row& r : rows)
   {
-    if (r.method == "rigid" && r.fairing == 10 && r.vertices >= 50000 && r.threads == 2)
+    if (r.method == defaults && r.fairing == 10 && r.vertices >= 50000 && r.threads == 2)
     {
       std::cout << "  " << verdict(r.vertexStepsPerSecond >= 1.5e6)
                 << " >= 1.5 M vertex-steps/s (defaults) at " << r.vertices << " vertices ("

@@ -57,8 +57,10 @@ void PrintTable(const std::vector<Row>& rows);
 void PrintSummaries(const std::vector<Row>& rows, const std::vector<std::string>& configs,
   const std::string& lastBackend);
 /// The targets of the performance issue, measured (met / missed with the figures);
-/// firstBackend is the reference of the identity and linearity checks.
-void PrintTargets(const std::vector<Row>& rows, const std::string& firstBackend);
+/// firstBackend is the reference of the identity and linearity checks; defaults is the short
+/// name of vtkSurfaceTracker's default velocity method (the targets' "defaults").
+void PrintTargets(
+  const std::vector<Row>& rows, const std::string& firstBackend, const std::string& defaults);
 }
 
 #endif

@@ -5,8 +5,9 @@
  * contours frame 0 with vtkFlyingEdges3D as the initial mesh, then, for each vtkSMPTools backend
  * (Sequential, STDThread with 1 and with 2 threads):
  *  - times vtkFlyingEdges3D on the timed frames (what users do today, every frame);
- *  - times MeshTracker::Step per velocity method (normal, total, curvature, rigid) with 10
- *    fairing iterations, and curvature with 0, as the median over the timed steps after warm-up;
+ *  - times MeshTracker::Step per velocity method (normal, total, curvature, rigid, band) with
+ *    10 fairing iterations, and curvature with 0, as the median over the timed steps after
+ *    warm-up;
  *  - splits each step into phases (timed by MeshTracker::Step, BenchmarkMeasures.h);
  *  - compares the final mesh with the first backend's (thread-count identity);
  * and, on the last backend, the same run through vtkSurfaceTracker (the filter's own per-frame
@@ -66,7 +67,7 @@ struct Settings
   std::vector<std::string> configs;
   std::vector<int> methods = { vtkSurfaceTracker::NORMAL_VELOCITY,
     vtkSurfaceTracker::TOTAL_VELOCITY, vtkSurfaceTracker::CURVATURE_INVARIANCE,
-    vtkSurfaceTracker::RIGID_COMPLETION }; ///< vtkSurfaceTracker::VelocityMethods
+    vtkSurfaceTracker::RIGID_COMPLETION, vtkSurfaceTracker::BAND_FLOW }; ///< VelocityMethods
   std::vector<Backend> backends = { { "Sequential", 1 }, { "STDThread", 1 }, { "STDThread", 2 } };
   int steps = -1;
   int warmup = 1;
@@ -113,14 +114,15 @@ Backend ParseBackend(const std::string& option, const std::string& name)
 void DefineOptions(CommandLine& cl, Settings& s)
 {
   const Choices methods =
-    ChoicesOf(vtkSurfaceTracker::GetVelocityMethodName, vtkSurfaceTracker::RIGID_COMPLETION + 1);
+    ChoicesOf(vtkSurfaceTracker::GetVelocityMethodName, vtkSurfaceTracker::BAND_FLOW + 1);
   cl.Section("Options:");
   cl.Flag("--quick",
     "small configurations, 2 steps, curvature only on backends other than the last above "
     "2000 vertices (under a minute)",
     Bind(s.quick));
   cl.Flag("--smoke",
-    "a few seconds: rotation-32, curvature and rigid, 2 steps; exit status 1 unless every "
+    "a few seconds: rotation-32, curvature and the default method, 2 steps; exit status 1 "
+    "unless every "
     "backend gives the same mesh and the filter agrees",
     Bind(s.smoke));
   cl.Custom("--configs", "LIST",
@@ -203,7 +205,7 @@ bool ParseArguments(int argc, char* argv[], Settings& s)
     {
       s.configs = { "rotation-32" };
     }
-    s.methods = { vtkSurfaceTracker::CURVATURE_INVARIANCE, vtkSurfaceTracker::RIGID_COMPLETION };
+    s.methods = { vtkSurfaceTracker::CURVATURE_INVARIANCE, static_cast<int>(DefaultMethod()) };
     s.steps = s.steps > 0 ? s.steps : 2;
     s.fullMatrix = true;
   }
@@ -300,7 +302,7 @@ std::vector<Row> RunConfig(const Settings& settings, const std::string& name)
       {
         continue;
       }
-      const bool rigid = spec.method == VelocityMethod::RigidCompletion;
+      const bool isDefault = spec.method == DefaultMethod();
       if (!starts.count(spec.Label()))
       {
         starts[spec.Label()] = StartTracker(frames.fields[0], points, triangles,
@@ -341,7 +343,7 @@ std::vector<Row> RunConfig(const Settings& settings, const std::string& name)
         r.diffVsFirst = MaxDifference(ref->second, run.points);
       }
       if (last && settings.filter && spec.fairing == 10 &&
-        (spec.method == VelocityMethod::CurvatureInvariance || (rigid && everywhere)))
+        (spec.method == VelocityMethod::CurvatureInvariance || (isDefault && everywhere)))
       {
         const FilterRun filter = TrackWithFilter(
           frames, spec.method, spec.fairing, settings.fairingProjection, warmup, steps);
@@ -536,7 +538,7 @@ int main(int argc, char* argv[])
   PrintParallelCeiling(settings, "end");
   PrintTable(rows);
   PrintSummaries(rows, settings.configs, settings.backends.back().Label());
-  PrintTargets(rows, settings.backends.front().Label());
+  PrintTargets(rows, settings.backends.front().Label(), MethodName(DefaultMethod()));
   std::cout << "load average at the end: " << LoadAverage() << "\n";
 
   if (!settings.csv.empty())
