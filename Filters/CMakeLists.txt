@@ -13,6 +13,7 @@ add_library(SurfaceTrackingCore OBJECT
   Core/PartitionTracker.cxx
   Core/Projection.cxx
   Core/Remesh.cxx
+  Core/RemeshMesh.cxx
   Core/RigidCompletion.cxx
   Core/Seams.cxx
   Core/SurfaceRecovery.cxx

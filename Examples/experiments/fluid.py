@@ -42,6 +42,7 @@ sys.path.insert(0, os.path.join(ROOT, 'Examples', 'fluids'))
 import make_sph_scenes  # noqa: E402
 import particle_series  # noqa: E402
 import runner  # noqa: E402
+from runner import contour  # noqa: E402,F401 (fluid.contour for the experiments)
 
 # --- every parameter, in one place ---------------------------------------------------------------
 KERNEL_RADIUS = 3.0      # metaball radius, particle radii (1.5 particle spacings)
@@ -227,22 +228,6 @@ def make_field(source, info, bounds):
     elif bounds != 'auto':
         raise ValueError('bounds %r' % bounds)
     return field
-
-
-def contour(image, iso=0.0):
-    """The Flying Edges triangles of image at iso (a copy)."""
-    from vtkmodules.vtkCommonDataModel import vtkPolyData
-    from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D
-    fe = vtkFlyingEdges3D()
-    fe.SetInputData(image)
-    fe.SetValue(0, iso)
-    fe.ComputeNormalsOff()
-    fe.ComputeGradientsOff()
-    fe.ComputeScalarsOff()
-    fe.Update()
-    mesh = vtkPolyData()
-    mesh.DeepCopy(fe.GetOutput())
-    return mesh
 
 
 def triangles(mesh):

@@ -91,22 +91,28 @@ def tcoords(pts):
     return pts[:, :2] * TCOORD_SCALE + 0.5
 
 
+def contour(image, iso=0.0):
+    """The Flying Edges triangles of image at iso (no normals, gradients or scalars; a copy)."""
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+    from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D
+    fe = vtkFlyingEdges3D()
+    fe.SetInputData(image)
+    fe.SetValue(0, iso)
+    fe.ComputeNormalsOff()
+    fe.ComputeGradientsOff()
+    fe.ComputeScalarsOff()
+    fe.Update()
+    mesh = vtkPolyData()
+    mesh.DeepCopy(fe.GetOutput())
+    return mesh
+
+
 def painted_contour(pipe):
     """The Flying Edges contour of frame 0 with point scalars 'Stripes' (0/1 stripes across the
     blobs) and texture coordinates 'TCoords' (a planar projection along z)."""
-    from vtkmodules.vtkCommonDataModel import vtkPolyData
-    from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D
     from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
     pipe.field.UpdateTimeStep(pipe.times()[0])
-    contour = vtkFlyingEdges3D()
-    contour.SetInputData(pipe.field.GetOutput())
-    contour.SetValue(0, 0.0)
-    contour.ComputeNormalsOff()
-    contour.ComputeGradientsOff()
-    contour.ComputeScalarsOff()
-    contour.Update()
-    mesh = vtkPolyData()
-    mesh.DeepCopy(contour.GetOutput())
+    mesh = contour(pipe.field.GetOutput())
     pts = vtk_to_numpy(mesh.GetPoints().GetData()).astype(np.float64)
     s = numpy_to_vtk(stripes(pts).astype(np.float64), deep=1)
     s.SetName('Stripes')

@@ -18,6 +18,8 @@ field_source() puts it on a grid of cubic cells; contour() is the field's own su
 import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
+from runner import contour  # noqa: F401 (topology_scenes.contour: the field's own surface)
+
 
 class MovingBalls:
     """Two balls on the x axis at -a(t), +a(t); t from t0 over `periods` unit times."""
@@ -101,16 +103,3 @@ def field_source(scene, grid):
     src.SetModelBounds(bounds)
     src.SetSampleDimensions(dims)
     return src, h
-
-
-def contour(image, iso=0.0):
-    """Flying Edges' contour of `image` at `iso` (no normals, gradients or scalars)."""
-    from vtkmodules.vtkFiltersCore import vtkFlyingEdges3D
-    fe = vtkFlyingEdges3D()
-    fe.SetInputData(image)
-    fe.SetValue(0, iso)
-    fe.ComputeNormalsOff()
-    fe.ComputeGradientsOff()
-    fe.ComputeScalarsOff()
-    fe.Update()
-    return fe.GetOutput()

@@ -32,8 +32,11 @@ target_link_libraries(TestRemeshQuality PRIVATE SurfaceTrackingCore VTK::CommonC
 add_test(NAME Cxx.TestRemeshQuality COMMAND TestRemeshQuality)
 
 # Topology change (Filters/Core/Topology.h) on meshes of the wrong topology for the field, with
-# VTK's contour filter as the region contour.
+# the VTK adapter's region contour (Filters/SurfaceTrackerRemeshing.h, private to the module:
+# the test links the module, which holds the core, and reads the private headers).
 add_executable(TestCoreTopology TestCoreTopology.cxx)
-target_link_libraries(TestCoreTopology PRIVATE SurfaceTrackingCore VTK::CommonCore
-  VTK::CommonDataModel VTK::FiltersCore VTK::ImagingCore)
+target_link_libraries(TestCoreTopology PRIVATE SurfaceTracking::Filters Eigen3::Eigen
+  VTK::CommonCore VTK::CommonDataModel)
+target_include_directories(TestCoreTopology PRIVATE "${PROJECT_SOURCE_DIR}/Filters"
+  "${PROJECT_SOURCE_DIR}/Filters/Core")
 add_test(NAME Cxx.TestCoreTopology COMMAND TestCoreTopology)

@@ -4,6 +4,8 @@
 #define SurfaceTracking_CoreTestUtilities_h
 
 #include "GridField.h"
+#include "Projection.h"
+#include "Remesh.h"
 
 #include <cmath>
 #include <cstdio>
@@ -95,6 +97,35 @@ inline surftrack::GridField SampleField(
         values[idx++] = f(surftrack::Vec3(lo + i * h, lo + j * h, lo + k * h));
   return surftrack::GridField(
     { n, n, n }, surftrack::Vec3::Constant(lo), surftrack::Vec3::Constant(h), std::move(values));
+}
+
+/// The level set f = 0 of `field` (which must outlive the callbacks) for Remesh and
+/// ChangeTopology: Newton projection (20 iterations, tolerance 1e-10 cells, steps of at most 2
+/// cells) and the gradient's direction as the normal.
+inline surftrack::SurfaceCallbacks LevelSetSurface(const surftrack::GridField& field)
+{
+  surftrack::SurfaceCallbacks s;
+  const double h = field.MeanSpacing();
+  s.project = [&field, h](surftrack::Vec3& x) {
+    surftrack::Vec3 y = x;
+    if (surftrack::ProjectOntoLevelSet(field, 0.0, y, 20, 1e-10 * h, 2.0 * h) !=
+      surftrack::ProjectionResult::Converged)
+    {
+      return false;
+    }
+    x = y;
+    return true;
+  };
+  s.normal = [&field](const surftrack::Vec3& x, surftrack::Vec3& n) {
+    surftrack::Jet jet;
+    if (!field.Evaluate(x, 1, jet) || !(jet.g.norm() > 0.0))
+    {
+      return false;
+    }
+    n = jet.g.normalized();
+    return true;
+  };
+  return s;
 }
 }
 

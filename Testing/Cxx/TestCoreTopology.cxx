@@ -17,17 +17,8 @@
 #include "Projection.h"
 #include "Remesh.h"
 #include "Seams.h"
+#include "SurfaceTrackerRemeshing.h"
 #include "Topology.h"
-
-#include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
-#include "vtkDoubleArray.h"
-#include "vtkExtractVOI.h"
-#include "vtkFlyingEdges3D.h"
-#include "vtkImageData.h"
-#include "vtkNew.h"
-#include "vtkPointData.h"
-#include "vtkPolyData.h"
 
 #include <cstdio>
 #include <numeric>
@@ -36,6 +27,7 @@
 
 using surftrack::GridField;
 using surftrack::Vec3;
+using surftrack::adapter::ContourRegion; // the VTK adapter's region contour
 using surftrack_test::Check;
 
 namespace
@@ -84,82 +76,16 @@ GridField Sample(double a, Field which)
   return GridField(dims, origin, Vec3::Constant(h), std::move(values));
 }
 
-// The contour on a block of the grid, as the VTK adapter gives it.
-void Contour(const GridField& field, double iso, const std::array<int, 6>& extent,
-  std::vector<Vec3>& points, std::vector<std::array<int, 3>>& triangles)
-{
-  vtkNew<vtkImageData> image;
-  const auto& d = field.Dimensions();
-  image->SetDimensions(d[0], d[1], d[2]);
-  image->SetOrigin(field.Origin().data());
-  image->SetSpacing(field.Spacing().data());
-  vtkNew<vtkDoubleArray> values;
-  values->SetArray(
-    const_cast<double*>(field.Values().data()), static_cast<vtkIdType>(field.Values().size()), 1);
-  image->GetPointData()->SetScalars(values);
-  vtkNew<vtkExtractVOI> voi;
-  voi->SetInputData(image);
-  voi->SetVOI(extent[0], extent[1], extent[2], extent[3], extent[4], extent[5]);
-  vtkNew<vtkFlyingEdges3D> fe;
-  fe->SetInputConnection(voi->GetOutputPort());
-  fe->SetValue(0, iso);
-  fe->Update();
-  vtkPolyData* out = fe->GetOutput();
-  points.clear();
-  triangles.clear();
-  for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
-  {
-    double p[3];
-    out->GetPoint(i, p);
-    points.emplace_back(p[0], p[1], p[2]);
-  }
-  auto it = vtk::TakeSmartPointer(out->GetPolys()->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    vtkIdType n;
-    const vtkIdType* ids;
-    it->GetCurrentCell(n, ids);
-    triangles.push_back(
-      { { static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]) } });
-  }
-}
-
-surftrack::SurfaceCallbacks Surface(const GridField& field)
-{
-  surftrack::SurfaceCallbacks s;
-  const double h = field.MeanSpacing();
-  s.project = [&field, h](Vec3& x) {
-    Vec3 y = x;
-    if (surftrack::ProjectOntoLevelSet(field, 0.0, y, 20, 1e-10 * h, 2.0 * h) !=
-      surftrack::ProjectionResult::Converged)
-    {
-      return false;
-    }
-    x = y;
-    return true;
-  };
-  s.normal = [&field](const Vec3& x, Vec3& n) {
-    surftrack::Jet jet;
-    if (!field.Evaluate(x, 1, jet) || !(jet.g.norm() > 0.0))
-    {
-      return false;
-    }
-    n = jet.g.normalized();
-    return true;
-  };
-  return s;
-}
-
 // The remeshed contour of one field, labelled by ball (x > 0 for the Sum) and painted with u.
 surftrack::SurfaceMesh Remeshed(double a, Field which)
 {
   const GridField field = Sample(a, which);
   surftrack::SurfaceMesh m;
   const auto& d = field.Dimensions();
-  Contour(field, 0.0, { { 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1 } }, m.points, m.triangles);
+  ContourRegion(field, 0.0, { { 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1 } }, m.points, m.triangles);
   surftrack::RemeshOptions o;
   o.targetEdgeLength = field.MeanSpacing();
-  surftrack::Remesh(m, o, Surface(field));
+  surftrack::Remesh(m, o, surftrack_test::LevelSetSurface(field));
   surftrack::Channel ball{ "ball", 1, surftrack::ChannelMode::Nearest, {} };
   surftrack::Channel u{ "u", 1, surftrack::ChannelMode::Linear, {} };
   for (const Vec3& p : m.points)
@@ -226,7 +152,7 @@ void Run(const char* name, double a, bool spheres, Field fieldKind, bool expectC
   const std::int64_t firstNew = m.nextId;
   surftrack::TopologyOptions options;
   const surftrack::TopologyResult r =
-    surftrack::ChangeTopology(m, field, options, Contour, Exhaustive);
+    surftrack::ChangeTopology(m, field, options, ContourRegion, Exhaustive);
   // A new vertex's Linear value is the old mesh's at the closest point: exact for u linear.
   double worstTransfer = 0.0;
   for (size_t i = 0; i < m.points.size(); ++i)
@@ -257,12 +183,13 @@ void Run(const char* name, double a, bool spheres, Field fieldKind, bool expectC
   ro.targetEdgeLength = h;
   ro.relaxation = surftrack::Relaxation::Touched;
   m.active = r.active;
-  const surftrack::RemeshCounts rc = surftrack::Remesh(m, ro, Surface(field));
+  const surftrack::RemeshCounts rc =
+    surftrack::Remesh(m, ro, surftrack_test::LevelSetSurface(field));
 
   std::vector<Vec3> cp;
   std::vector<std::array<int, 3>> ct;
   const auto& d = field.Dimensions();
-  Contour(field, 0.0, { { 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1 } }, cp, ct);
+  ContourRegion(field, 0.0, { { 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1 } }, cp, ct);
   const int components = surftrack::CountComponents(m.points.size(), m.triangles);
   const int fieldComponents = surftrack::CountComponents(cp.size(), ct);
   const auto crossings = surftrack::SelfIntersections(m.points, m.triangles, 2.0 * h);

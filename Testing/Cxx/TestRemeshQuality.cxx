@@ -106,26 +106,7 @@ void Run(const Shape& shape)
 {
   const surftrack::GridField field = surftrack_test::SampleField(shape.f, N, Lo, Hi);
   const double h = field.MeanSpacing();
-  surftrack::SurfaceCallbacks surface;
-  surface.project = [&](Vec3& x) {
-    Vec3 y = x;
-    if (surftrack::ProjectOntoLevelSet(field, 0.0, y, 20, 1e-10 * h, 2.0 * h) !=
-      surftrack::ProjectionResult::Converged)
-    {
-      return false;
-    }
-    x = y;
-    return true;
-  };
-  surface.normal = [&](const Vec3& x, Vec3& n) {
-    surftrack::Jet jet;
-    if (!field.Evaluate(x, 1, jet) || !(jet.g.norm() > 0.0))
-    {
-      return false;
-    }
-    n = jet.g.normalized();
-    return true;
-  };
+  const surftrack::SurfaceCallbacks surface = surftrack_test::LevelSetSurface(field);
 
   surftrack::SurfaceMesh mesh = Contour(field);
   const surftrack::MeshQuality q0 = surftrack::MeasureQuality(mesh.points, mesh.triangles);
