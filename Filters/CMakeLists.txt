@@ -10,6 +10,8 @@ add_library(SurfaceTrackingCore OBJECT
   Core/MeshQuality.cxx
   Core/Parallel.cxx
   Core/Partition.cxx
+  Core/PartitionBoxes.cxx
+  Core/PartitionMigrate.cxx
   Core/PartitionTracker.cxx
   Core/Projection.cxx
   Core/Remesh.cxx

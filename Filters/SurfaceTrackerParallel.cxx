@@ -3,6 +3,7 @@
 #include "SurfaceTrackerAdapter.h"
 #include "SurfaceTrackerInput.h"
 #include "SurfaceTrackerOutput.h"
+#include "vtkSurfaceTracker.h"
 
 #include "vtkCommunicator.h"
 #include "vtkExtentTranslator.h"
@@ -393,9 +394,44 @@ long long DistributedRun::SentBytes() const
   return this->Comm->Bytes;
 }
 
+double DistributedRun::PhaseSeconds(int phase, bool cpu) const
+{
+  if (phase < 0 || phase >= PartitionTimes::Count)
+  {
+    return 0.0;
+  }
+  const PartitionTimes& t = this->Run->Times();
+  return cpu ? t.cpu[phase] : t.wall[phase];
+}
+
 long long DistributedRun::TakeMisses()
 {
   return this->Comm->Sum(this->Misses->exchange(0));
 }
 }
+}
+
+int vtkSurfaceTracker::GetNumberOfDistributedPhases()
+{
+  return surftrack::PartitionTimes::Count;
+}
+
+const char* vtkSurfaceTracker::GetDistributedPhaseName(int phase)
+{
+  return surftrack::PartitionTimes::Name(phase);
+}
+
+bool vtkSurfaceTracker::GetDistributed() const
+{
+  return this->Distributed() != nullptr;
+}
+
+long long vtkSurfaceTracker::GetSentBytes() const
+{
+  return this->Distributed() ? this->Distributed()->SentBytes() : 0;
+}
+
+double vtkSurfaceTracker::GetDistributedPhaseSeconds(int phase, bool cpu) const
+{
+  return this->Distributed() ? this->Distributed()->PhaseSeconds(phase, cpu) : 0.0;
 }

@@ -86,6 +86,8 @@ public:
   long long TakeMisses();
   /// The bytes this process has sent to its neighbours since the run began.
   long long SentBytes() const;
+  /// This process's seconds (wall clock or CPU) in a phase of PartitionTimes since the start.
+  double PhaseSeconds(int phase, bool cpu) const;
   const PartitionTracker& Tracker() const { return *this->Run; }
 
 private:

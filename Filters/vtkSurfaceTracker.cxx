@@ -182,14 +182,9 @@ int vtkSurfaceTracker::FillInputPortInformation(int port, vtkInformation* info)
   return 1;
 }
 
-bool vtkSurfaceTracker::GetDistributed() const
+const surftrack::adapter::DistributedRun* vtkSurfaceTracker::Distributed() const
 {
-  return static_cast<bool>(this->Internal->Run);
-}
-
-long long vtkSurfaceTracker::GetSentBytes() const
-{
-  return this->Internal->Run ? this->Internal->Run->SentBytes() : 0;
+  return this->Internal->Run.get();
 }
 
 //------------------------------------------------------------------------------

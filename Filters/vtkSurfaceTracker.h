@@ -78,6 +78,13 @@
 
 class vtkDataArray;
 class vtkImageData;
+namespace surftrack
+{
+namespace adapter
+{
+class DistributedRun;
+}
+}
 
 class SURFACETRACKINGFILTERS_EXPORT vtkSurfaceTracker : public vtkPolyDataAlgorithm
 {
@@ -323,6 +330,16 @@ public:
   bool GetDistributed() const;
   long long GetSentBytes() const;
 
+  ///@{
+  /// Where this process's time went in the distributed run since its start (the per-phase table
+  /// of docs/PARALLEL.md): the phases' names and their wall-clock or CPU seconds (0 when not
+  /// distributed). "exchanges" (the messages and sums, with the waits for the partners) is part
+  /// of the other phases' times.
+  static int GetNumberOfDistributedPhases();
+  static const char* GetDistributedPhaseName(int phase);
+  double GetDistributedPhaseSeconds(int phase, bool cpu) const;
+  ///@}
+
   /// Frame the mesh is at now (index into the input's TIME_STEPS), or -1 before the first update.
   int GetCachedTimeIndex() const { return this->CachedIndex; }
 
@@ -374,6 +391,8 @@ private:
   }
   void Started();
   void AdvanceTracking();
+  // The distributed run's state (null: not distributed).
+  const surftrack::adapter::DistributedRun* Distributed() const;
   void FillOutput(vtkPolyData* output, vtkInformation* outInfo);
 
   struct Internals;

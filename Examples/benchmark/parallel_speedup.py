@@ -97,6 +97,12 @@ def main():
     start_tracker, start_field = sum(spent['tracker']), sum(spent['field'])
     start_cpu = sum(spent['tracker cpu'])
     sent0 = tracker.GetSentBytes()
+    phases = range(vtkSurfaceTracker.GetNumberOfDistributedPhases())
+    names = [vtkSurfaceTracker.GetDistributedPhaseName(p) for p in phases]
+
+    def phase_times():
+        return [tracker.GetDistributedPhaseSeconds(p, c) for p in phases for c in (False, True)]
+    phases0 = phase_times()
     for v in spent.values():
         v.clear()
     tracker.UpdateTimeStep(args.steps * dt, rank, ranks, 0)
@@ -113,6 +119,8 @@ def main():
     per = max(1, args.steps)
     values = [ranks, rank, owned.sum(), start_tracker, start_cpu, steps_tracker / per,
               steps_cpu / per, steps_field / per, start_field, sent, rss, wall, load]
+    # The distributed run's phases: the start's, then the steps' (per step).
+    values += phases0[0:2] + [(b - a) / per for a, b in zip(phases0, phase_times())][2:]
     pieces = [(X[owned], (X - D)[owned])]
     rows = [values]
     if controller and ranks > 1:
@@ -138,7 +146,16 @@ def main():
     print(header)
     for v in rows:
         print('%5d %4d %6d %7.2f %9.2f %7.3f %8.3f %12.3f %8.2f %11.0f %8.0f %9.2f %5.2f'
-              % tuple(v))
+              % tuple(v[:13]))
+    if ranks > 1:
+        # Per rank, seconds of wall clock / CPU; the steps' phases per step. "exchanges" is the
+        # time inside the messages and sums (transfer and waits), part of the other phases.
+        print('distributed phases, s wall / s CPU (start: once; the others: per step)')
+        print('rank ' + ' '.join('%15s' % n for n in names))
+        for v in rows:
+            t = v[13:]
+            print('%4d ' % v[1] + ' '.join('%7.3f/%7.3f' % (t[2 * p], t[2 * p + 1])
+                                           for p in phases))
     points = np.vstack([p for p, _ in pieces])
     initial = np.vstack([q for _, q in pieces])
     order = np.lexsort(initial.T[::-1])

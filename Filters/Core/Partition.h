@@ -42,6 +42,65 @@ public:
   virtual std::vector<long long> SumEach(const std::vector<long long>& values);
 };
 
+/// Wall-clock and CPU seconds (this process's), summed over the phases of a distributed run
+/// (the per-phase table of docs/PARALLEL.md). Phases nest: `Exchanges` is the time inside the
+/// communicator (messages and sums: the transfer and the wait for the partners), part of the
+/// others'.
+struct PartitionTimes
+{
+  enum Phase
+  {
+    Start,     ///< PartitionTracker::Start
+    Numerics,  ///< MeshTracker::Step on the owned vertices (its syncs included)
+    Migration, ///< moving vertices to their owners (packing, the exchange, the new local set)
+    Ghosts,    ///< re-deriving the ghosts (the lists, their exchange, the local connectivity)
+    Import,    ///< the new ghosts' state, the local triangles, back into the tracker
+    Output,    ///< MakeOutput
+    Exchanges, ///< inside the communicator, during all of the above
+    Count
+  };
+  double wall[Count] = {};
+  double cpu[Count] = {};
+  static const char* Name(int phase);
+};
+
+/// Adds the time from its construction to its destruction to one phase.
+class PhaseTimer
+{
+public:
+  PhaseTimer(PartitionTimes& times, PartitionTimes::Phase phase);
+  ~PhaseTimer();
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+private:
+  PartitionTimes& Times;
+  PartitionTimes::Phase Phase;
+  double Wall, Cpu;
+};
+
+/// A communicator that times every call of another into times.wall/cpu[Exchanges].
+class TimedCommunicator : public Communicator
+{
+public:
+  TimedCommunicator(Communicator& inner, PartitionTimes& times)
+    : Inner(inner)
+    , Times(times)
+  {
+  }
+  int Rank() const override { return this->Inner.Rank(); }
+  int Size() const override { return this->Inner.Size(); }
+  void Exchange(const std::vector<int>& ranks, const std::vector<std::vector<char>>& send,
+    std::vector<std::vector<char>>& recv) override;
+  long long Sum(long long value) override;
+  std::vector<long long> AllGather(const std::vector<long long>& values) override;
+  std::vector<long long> SumEach(const std::vector<long long>& values) override;
+
+private:
+  Communicator& Inner;
+  PartitionTimes& Times;
+};
+
 /// The boxes of grid cells the processes own: box[r] = { lo_x, hi_x, lo_y, hi_y, lo_z, hi_z },
 /// cells lo <= c < hi; a box whose hi is the grid's last point also owns the grid's upper face.
 struct Decomposition
@@ -80,6 +139,8 @@ public:
   Communicator& Comm() { return this->C; }
   const Decomposition& Boxes() const { return this->D; }
   const std::vector<int>& NeighbourRanks() const { return this->Neighbours; }
+  /// Where Migrate and RebuildGhosts add their times (none: not timed).
+  void SetTimes(PartitionTimes* times) { this->Times = times; }
   /// Sets the neighbours: the processes within `reach` cells.
   void SetReach(int reach);
 
@@ -93,8 +154,27 @@ public:
   const std::vector<GlobalTriangle>& Triangles() const { return this->Tris; }
   /// Triangles() in local indices (those whose corners are all local), in their order.
   std::vector<std::array<int, 3>> LocalTriangles() const;
-  /// The local index of a global id, or -1.
-  int Local(GlobalId id) const;
+  /// The local index of a global id, or -1. O(1): a table of buckets of ids (IndexIds).
+  int Local(GlobalId id) const
+  {
+    if (this->Gid.empty() || id < this->Base)
+    {
+      return -1;
+    }
+    const std::uint64_t b = static_cast<std::uint64_t>(id - this->Base) >> this->Shift;
+    if (b + 1 >= this->Bucket.size())
+    {
+      return -1;
+    }
+    for (int i = this->Bucket[b], e = this->Bucket[b + 1]; i < e; ++i)
+    {
+      if (this->Gid[i] >= id)
+      {
+        return this->Gid[i] == id ? i : -1;
+      }
+    }
+    return -1;
+  }
 
   /// Starts from owned vertices only (ids sorted, unique, positions and input positions) and
   /// the triangles around them; connectivity is set later (SetConnectivity).
@@ -140,13 +220,35 @@ private:
   // Local vertex arrays remapped from the old local order to newIds (sorted).
   void Remap(TrackerState& state, const std::vector<GlobalId>& newIds, std::vector<char> newOwned,
     std::vector<Vec3> newInput);
-  void LocalConnectivity(TrackerState& state) const;
-  std::vector<GlobalId> NeededGhosts() const;
+  // The local set before a migration, for re-deriving the ghosts after it: an owned vertex that
+  // stayed reads its ring and neighbourhood through its old local lists (no id lookups) when
+  // they hold every id of its global lists (none was missing).
+  struct Previous
+  {
+    std::vector<GlobalId> ids; // the old local ids
+    MeshRings ring;            // the old local lists
+    Neighbourhoods near;
+    std::vector<int> index; // per owned vertex (in order): its old local index, or -1
+  };
+  bool Rebuild(TrackerState& state, const std::vector<GlobalId>& extra, const Previous* previous);
+  void LocalConnectivity(TrackerState& state, const Previous* previous) const;
+  // Rebuilds Local()'s table after Gid changed.
+  void IndexIds();
+  // The ids the owned vertices read (rings, neighbourhoods, triangles, extra) that are not
+  // owned here, sorted and unique.
+  std::vector<GlobalId> NeededGhosts(
+    const std::vector<GlobalId>& extra, const Previous* previous) const;
 
   Communicator& C;
+  PartitionTimes* Times = nullptr;
   Decomposition D;
   std::vector<int> Neighbours;
   std::vector<GlobalId> Gid;
+  // Local(): the ids from Base on in buckets of 2^Shift ids, about one id per bucket; Gid's
+  // entries of bucket b are [Bucket[b], Bucket[b + 1]).
+  GlobalId Base = 0;
+  int Shift = 0;
+  std::vector<int> Bucket;
   std::vector<char> Own;
   std::vector<Vec3> Input;
   std::vector<GlobalTriangle> Tris;

@@ -110,8 +110,10 @@ std::vector<Vec3> InitialNormals(
 }
 
 PartitionTracker::PartitionTracker(Communicator& comm, Decomposition decomposition)
-  : P(new PartitionedMesh(comm, std::move(decomposition)))
+  : Timed(comm, Spent)
+  , P(new PartitionedMesh(Timed, std::move(decomposition)))
 {
+  this->P->SetTimes(&this->Spent);
 }
 
 long long PartitionTracker::OwnedCount() const
@@ -125,6 +127,8 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
   this->Opt = options;
   this->Stuck = 0;
   this->T = MeshTracker();
+  this->Spent = PartitionTimes();
+  PhaseTimer timer(this->Spent, PartitionTimes::Start);
   PartitionedMesh& part = *this->P;
   Communicator& comm = part.Comm();
   const int me = comm.Rank();
@@ -447,10 +451,14 @@ void PartitionTracker::BuildNeighbourhoods(TrackerState& state, const NeighbourS
 void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
   const ParallelFor& parallelFor, StepTimings* timings)
 {
-  this->T.Step(f0, f1, dt, parallelFor, timings);
+  {
+    PhaseTimer timer(this->Spent, PartitionTimes::Numerics);
+    this->T.Step(f0, f1, dt, parallelFor, timings);
+  }
   TrackerState s;
   this->T.ExportState(s);
   this->Stuck += this->P->Migrate(s);
+  PhaseTimer timer(this->Spent, PartitionTimes::Import);
   // The new ghosts' entries: the next step reads ghost positions before its first exchange (the
   // mesh normals of the searches).
   this->P->Sync({ Entries(s.X), Entries(s.V), Entries(s.Res), Entries(s.Det), Entries(s.FairDisp),
@@ -462,6 +470,7 @@ void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
 PartitionTracker::Output PartitionTracker::MakeOutput(
   const GridField& field, const ParallelFor& parallelFor)
 {
+  PhaseTimer timer(this->Spent, PartitionTimes::Output);
   PartitionedMesh& part = *this->P;
   Output all;
   all.ids = part.Ids();

@@ -63,6 +63,8 @@ public:
   /// The vertices this process owns.
   long long OwnedCount() const;
   const MeshTracker& Tracker() const { return this->T; }
+  /// Where this process's time went since the start (Start included).
+  const PartitionTimes& Times() const { return this->Spent; }
   PartitionedMesh& Part() { return *this->P; }
 
 private:
@@ -70,6 +72,8 @@ private:
   void BuildRings(TrackerState& state);
   void BuildNeighbourhoods(TrackerState& state, const NeighbourSearch& search);
 
+  PartitionTimes Spent;
+  TimedCommunicator Timed;
   std::unique_ptr<PartitionedMesh> P;
   MeshTracker T;
   TrackerOptions Opt;

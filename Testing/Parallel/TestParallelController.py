@@ -8,6 +8,7 @@ rotation gathers onto piece 0 instead.
 
 Usage: mpirun -np N pvbatch --symmetric TestParallelController.py SCENE [SCENE ...]"""
 import os
+import shutil
 import sys
 import tempfile
 
@@ -77,6 +78,9 @@ for name in sys.argv[1:]:
              tracker.GetSentBytes(),
              'FAILED: ' + '; '.join(problems) if problems else 'equal to serial'))
     failures += ['%s: %s' % (name, p) for p in problems]
+    if not problems:
+        # Every rank has read the series (they sent their pieces): a passed scene's goes.
+        shutil.rmtree(folder, ignore_errors=True)
 
 sys.stdout.flush()
 if failures:

@@ -9,6 +9,7 @@ Usage: mpirun -np N pvbatch TestParallelTracking.py SCENE [SCENE ...]   (paralle
 Environment: SURFACETRACKING_PLUGIN (the plugin .so), PYTHONPATH with the surfacetracking package
 and this folder, SURFACETRACKING_TEST_OUTPUT (where the series are written)."""
 import os
+import shutil
 import sys
 import tempfile
 
@@ -48,6 +49,8 @@ for name in sys.argv[1:]:
     if source is not reader:
         Delete(source)
     Delete(reader)
+    if not any(f.startswith(name + ' ') for f in failures):
+        shutil.rmtree(folder, ignore_errors=True)  # a failed scene's series stays, to look at
 
 sys.stdout.flush()
 if failures:
