@@ -3,9 +3,11 @@
 #include "SurfaceRecovery.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <numeric>
+#include <unordered_map>
 
 namespace surftrack
 {
@@ -329,34 +331,85 @@ void PartitionTracker::BuildNeighbourhoods(TrackerState& state, const NeighbourS
   }
 
   // The greedy choice of fit samples in id order (MaterialNeighbourhoods): a point becomes a
-  // sample unless an earlier sample lies within R/4. Each process decides its own points as far
-  // as the earlier points near them are decided, then tells its neighbours, until all are.
+  // sample unless an earlier sample lies within R/4. Each process decides its own points in id
+  // order as far as the earlier points near them are decided, then tells its neighbours, until
+  // all are. As in the serial walk, a new sample marks the later points within R/4 as covered
+  // (one search per sample). A point waits while an undecided earlier point may lie within R/4:
+  // one in a neighbouring cell of a grid of cells R/4 wide (a superset of those within R/4:
+  // waiting longer than needed only takes another round; every decision is the serial one).
   std::vector<int> byId(ids.size());
   std::iota(byId.begin(), byId.end(), 0);
   std::sort(byId.begin(), byId.end(), [&](int a, int b) { return ids[a] < ids[b]; });
   const PointQuery nearPoints = search(points);
-  std::vector<std::vector<int>> earlier(ownedCount);
-  std::vector<int> found;
-  for (size_t i = 0; i < ownedCount; ++i)
-  {
-    nearPoints(points[i], 0.25 * radius, found);
-    for (int j : found)
+  const double cover = 0.25 * radius;
+  const double width = cover * (1.0 + 1e-6); // a rounding margin
+  auto cellOf = [&](const Vec3& x) {
+    std::array<long long, 3> c;
+    for (int a = 0; a < 3; ++a)
     {
-      if (ids[j] < ids[i])
-      {
-        earlier[i].push_back(j);
-      }
+      c[a] = static_cast<long long>(std::floor((x[a] - boxes.origin[a]) / width));
     }
-  }
+    return c;
+  };
+  auto key = [](long long x, long long y, long long z) {
+    const long long m = (1LL << 20) - 1; // cells within 2^20 of the origin: distinct keys
+    return ((x & m) << 40) | ((y & m) << 20) | (z & m);
+  };
   enum : char
   {
     Undecided = 0,
     Sample = 1,
     NotSample = 2
   };
-  std::vector<char> decision(ids.size(), Undecided);
+  std::vector<char> decision(ids.size(), Undecided), covered(ids.size(), 0), known(ids.size(), 0);
+  std::vector<int> found;
+  auto coverFrom = [&](int j) {
+    nearPoints(points[j], cover, found);
+    for (int q : found)
+    {
+      covered[q] = covered[q] || ids[q] > ids[j];
+    }
+  };
+  std::unordered_map<long long, GlobalId> waiting; // cell: the smallest undecided id in it
+  auto wait = [&](int j) {
+    const auto c = cellOf(points[j]);
+    const auto it = waiting.emplace(key(c[0], c[1], c[2]), ids[j]).first;
+    it->second = std::min(it->second, ids[j]);
+  };
+  auto mustWait = [&](int i) {
+    const auto c = cellOf(points[i]);
+    for (long long x = c[0] - 1; x <= c[0] + 1; ++x)
+    {
+      for (long long y = c[1] - 1; y <= c[1] + 1; ++y)
+      {
+        for (long long z = c[2] - 1; z <= c[2] + 1; ++z)
+        {
+          const auto it = waiting.find(key(x, y, z));
+          if (it != waiting.end() && it->second < ids[i])
+          {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  };
   for (;;)
   {
+    // The neighbours' points: new samples cover, undecided ones make later points wait.
+    waiting.clear();
+    for (size_t j = ownedCount; j < ids.size(); ++j)
+    {
+      if (decision[j] == Sample && !known[j])
+      {
+        known[j] = 1;
+        coverFrom(static_cast<int>(j));
+      }
+      else if (decision[j] == Undecided)
+      {
+        wait(static_cast<int>(j));
+      }
+    }
     long long undecided = 0;
     for (int i : byId)
     {
@@ -364,14 +417,20 @@ void PartitionTracker::BuildNeighbourhoods(TrackerState& state, const NeighbourS
       {
         continue;
       }
-      bool covered = false, waiting = false;
-      for (int j : earlier[i])
+      if (covered[i])
       {
-        covered = covered || decision[j] == Sample;
-        waiting = waiting || decision[j] == Undecided;
+        decision[i] = NotSample;
       }
-      decision[i] = covered ? NotSample : (waiting ? Undecided : Sample);
-      undecided += decision[i] == Undecided ? 1 : 0;
+      else if (mustWait(i))
+      {
+        wait(i);
+        ++undecided;
+      }
+      else
+      {
+        decision[i] = Sample;
+        coverFrom(i);
+      }
     }
     for (size_t k = 0; k < neighbours.size(); ++k)
     {
