@@ -225,6 +225,18 @@ void AddChangeArrays(
   output->GetFieldData()->AddArray(found);
 }
 
+std::string CapWarning(const MeshChanges& changes, double time)
+{
+  if (changes.cappedSplits == 0)
+  {
+    return std::string();
+  }
+  return "remeshing at time " + std::to_string(time) + " left " +
+    std::to_string(changes.cappedSplits) +
+    " long edges unsplit: the mesh reached its cap of 8 times the start's vertices (the surface "
+    "grew that much, or the mesh folds onto itself: TopologyChange replaces such parts)";
+}
+
 void ContourRegion(const GridField& field, double iso, const std::array<int, 6>& extent,
   std::vector<Vec3>& points, std::vector<std::array<int, 3>>& triangles)
 {

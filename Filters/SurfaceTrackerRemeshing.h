@@ -56,6 +56,10 @@ void RemeshedOutput(const MeshTracker& tracker, const CarriedArrays& carried, vt
 void AddChangeArrays(
   const MeshTracker& tracker, const std::vector<MeshChanges>& changes, vtkPolyData* output);
 
+/// A warning when the step's remeshing stopped splitting at the tracker's vertex cap
+/// (MeshTracker's VertexCap: the surface grew 8-fold, or the mesh folds onto itself); else empty.
+std::string CapWarning(const MeshChanges& changes, double time);
+
 /// The core's RegionContour: vtkFlyingEdges3D on the block `extent` of the field's grid (a
 /// vtkImageData viewing the field's values, no copy; vtkExtractVOI for a block), without the
 /// triangles that touch a non-finite value.

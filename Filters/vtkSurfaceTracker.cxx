@@ -2,7 +2,6 @@
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -577,18 +576,20 @@ void vtkSurfaceTracker::AdvanceTracking()
     in.Stopped = true;
     return;
   }
+  std::string report;
   if (in.Run)
   {
-    const std::string report = in.Run->Step(in.Frame, in.Next, dt, in.TimeOf(in.RequestedIndex));
-    if (!report.empty() && in.Piece == 0)
-    {
-      vtkWarningMacro(<< report);
-    }
+    report = in.Run->Step(in.Frame, in.Next, dt, in.TimeOf(in.RequestedIndex));
   }
   else
   {
     in.Tracker.Step(in.Frame, in.Next, dt, SMPFor);
     in.Changes.push_back(in.Tracker.Changes());
+    report = surftrack::adapter::CapWarning(in.Changes.back(), in.TimeOf(in.RequestedIndex));
+  }
+  if (!report.empty() && in.Piece == 0)
+  {
+    vtkWarningMacro(<< report);
   }
   in.Frame = std::move(in.Next);
   this->CachedIndex = in.RequestedIndex;

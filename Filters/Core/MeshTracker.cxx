@@ -273,6 +273,7 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
     MedianCurvatureRadius(field, options.velocity.formula, this->X, this->Stat, this->Dist);
   this->Cell = field.MeanSpacing();
   this->MeshChanged = options.remeshing.enabled;
+  this->MaxVertices = this->VertexCap(field);
   if (options.remeshing.enabled)
   {
     this->Remesh(field, options.remeshing.initialIterations, Relaxation::All, {}, parallelFor);

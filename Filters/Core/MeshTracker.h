@@ -76,6 +76,8 @@ struct MeshChanges
   long globalReplacements = 0; ///< the whole mesh replaced: the fallback (Topology.h)
   /// What the topology check found (TopologyResult): triangles off the surface, uncovered cells.
   std::array<long, 2> detections{ { 0, 0 } };
+  /// Long edges left unsplit because the mesh reached its cap (RemeshOptions::maxVertices).
+  long cappedSplits = 0;
 };
 
 /// The limits of a step's projections onto the surface of f: `iterations`, steps of at most 4
@@ -210,6 +212,9 @@ private:
   void Unpack(SurfaceMesh&& mesh);
   /// The target edge length on `field`'s grid.
   double TargetLength(const GridField& field) const;
+  /// RemeshOptions::maxVertices: 8 times the vertices of the start's mesh, or of a mesh of edge
+  /// length L over its area if more (so the surface may grow 8-fold before splits stop).
+  std::size_t VertexCap(const GridField& field) const;
   /// True when an edge is outside [4/5, 4/3] L.
   bool OutOfBand(const GridField& field) const;
 
@@ -243,6 +248,7 @@ private:
   std::int64_t NextId = 0;
   MeshChanges Change;
   bool MeshChanged = false;
+  std::size_t MaxVertices = 0;       // VertexCap at the start
   std::vector<AffineMotion> Motions; // BandFlow: the fits of the last step
 };
 }

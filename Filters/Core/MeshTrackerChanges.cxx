@@ -16,6 +16,20 @@ double MeshTracker::TargetLength(const GridField& field) const
   return L > 0.0 ? L : AutomaticEdgeLength(field.MeanSpacing());
 }
 
+std::size_t MeshTracker::VertexCap(const GridField& field) const
+{
+  double area = 0.0;
+  for (const std::array<int, 3>& t : this->Tris)
+  {
+    const Vec3 n = (this->X[t[1]] - this->X[t[0]]).cross(this->X[t[2]] - this->X[t[0]]);
+    area += n.allFinite() ? 0.5 * n.norm() : 0.0;
+  }
+  // An equilateral mesh of edge L has 2 / (sqrt(3) L^2) vertices per unit area.
+  const double L = this->TargetLength(field);
+  const double ideal = 2.0 * area / (std::sqrt(3.0) * L * L);
+  return static_cast<std::size_t>(8.0 * std::max(static_cast<double>(this->X.size()), ideal));
+}
+
 bool MeshTracker::OutOfBand(const GridField& field) const
 {
   const double L = this->TargetLength(field);
@@ -135,11 +149,13 @@ bool MeshTracker::Remesh(const GridField& field, int iterations, Relaxation rela
   options.targetEdgeLength = this->TargetLength(field);
   options.iterations = iterations;
   options.relaxation = relaxation;
+  options.maxVertices = this->MaxVertices;
   const RemeshCounts counts = surftrack::Remesh(m, options, surface, parallelFor);
   this->Unpack(std::move(m)); // unchanged when the remesher refused the input
   this->Change.splits += counts.splits;
   this->Change.collapses += counts.collapses;
   this->Change.flips += counts.flips;
+  this->Change.cappedSplits += counts.cappedSplits;
   return counts.splits + counts.collapses + counts.flips > 0;
 }
 

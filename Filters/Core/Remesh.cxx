@@ -62,6 +62,30 @@ void Remesher::SplitLong()
     {
       continue; // an edge split since it was queued: its halves are queued
     }
+    if (this->Opt.maxVertices > 0 && this->M.n_vertices() >= this->Opt.maxVertices)
+    {
+      ++this->Counts.cappedSplits;
+      continue;
+    }
+    // Only the longest edge of its triangles is bisected. Every longer edge was queued before it,
+    // so this holds unless a longer one was refused or locked: then bisecting this one would cut
+    // a triangle with that long edge again and again, its apex nearing it, without end.
+    bool longest = true;
+    for (const HH side : { h, this->M.opposite_halfedge_handle(h) })
+    {
+      if (!this->M.is_boundary(side))
+      {
+        const HH next = this->M.next_halfedge_handle(side);
+        longest = longest && length2(this->M.edge_handle(next)) <= l2 &&
+          length2(this->M.edge_handle(this->M.next_halfedge_handle(next))) <= l2;
+      }
+    }
+    const Vec3 mid = 0.5 * (this->P(a) + this->P(b));
+    if (!longest || !this->OnSurface(mid, std::sqrt(l2)))
+    {
+      ++this->Counts.refusedSplits; // it spans a gap: its halves would be as long once projected
+      continue;
+    }
     const int ra = this->Row(a), rb = this->Row(b);
     const int older = this->S.ids[ra] <= this->S.ids[rb] ? ra : rb;
     const int row = this->AppendVertexRow();
@@ -75,7 +99,7 @@ void Remesher::SplitLong()
           : c.values[older * m + k];
       }
     }
-    const VH v = this->M.add_vertex(ToOM(0.5 * (this->P(a) + this->P(b))));
+    const VH v = this->M.add_vertex(ToOM(mid));
     this->M.split_copy(eh, v); // the new triangles copy their parents' face rows
     this->M.property(this->VRow, v) = row;
     this->Touch(a);
@@ -89,6 +113,12 @@ void Remesher::SplitLong()
       }
     }
   }
+}
+
+bool Remesher::OnSurface(const Vec3& mid, double length) const
+{
+  Vec3 y = mid;
+  return this->Surf.project(y) && y.allFinite() && (y - mid).norm() <= 0.25 * length;
 }
 
 bool Remesher::CanCollapse(HH h) const

@@ -3,7 +3,11 @@
 // modeling", SGP 2004).
 //
 // One iteration, L the target edge length:
-//  1. split every edge longer than 4/3 L at its midpoint, until none is;
+//  1. split every edge longer than 4/3 L at its midpoint, longest first, until none is, unless
+//     the edge does not lie on the surface (its midpoint projects more than a quarter of its
+//     length away, or not at all): such an edge spans a gap or a fold, and its halves would be as
+//     long as it once projected, so splitting it again at every iteration would multiply the
+//     vertices without end;
 //  2. collapse every edge shorter than 4/5 L into the endpoint of higher valence (ties: the older,
 //     lower id), unless OpenMesh's topological check refuses it, it would make an edge longer than
 //     4/3 L, or it would fold a triangle (turn its normal by more than 90 degrees); a boundary
@@ -120,6 +124,9 @@ struct RemeshOptions
   int iterations = 5;                      ///< iterations of steps 1-5
   bool flips = true;                       ///< step 3
   Relaxation relaxation = Relaxation::All; ///< step 4 (and which vertices step 5 projects)
+  /// Step 1 stops splitting once the mesh has this many vertices (0: no cap), a guard against
+  /// a mesh that grows without bound (RemeshCounts::cappedSplits).
+  std::size_t maxVertices = 0;
 };
 
 /// What one Remesh() call did.
@@ -128,6 +135,12 @@ struct RemeshCounts
   long splits = 0;
   long collapses = 0;
   long flips = 0;
+  /// Long edges not split because they do not lie on the surface: their midpoint's projection
+  /// moves it by more than a quarter of their length, or fails (an edge across a gap or a fold,
+  /// which splitting cannot shorten: its halves would be as long once projected).
+  long refusedSplits = 0;
+  /// Long edges left unsplit because the mesh reached options.maxVertices.
+  long cappedSplits = 0;
   /// Vertices whose last projection failed (they stay where relaxation put them).
   long projectionFailures = 0;
   /// Input triangles with a repeated vertex index, dropped.

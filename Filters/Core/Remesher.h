@@ -76,6 +76,7 @@ private:
   void Touch(VH v) { this->Touched[static_cast<size_t>(this->Row(v))] = 1; }
   int AppendVertexRow();
   int AppendFaceRow();
+  bool OnSurface(const Vec3& mid, double length) const;
   bool CanCollapse(HH h) const;
   bool FlipAllowed(HH h0) const;
 

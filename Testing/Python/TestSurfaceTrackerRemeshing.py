@@ -11,7 +11,8 @@ and the mesh following the field's topology.
   topology_scenes.py): at every third frame the mesh has the field's components, no
   self-intersection, covers the field's contour and lies on it; labels (the ball at the start)
   are back on their ball after the fuse and part.
-- The remeshed fluid (the tiny dam break) stays bounded: an expected failure, a known bug.
+- The remeshed fluid (the tiny dam break) stays bounded, and with topology change its mesh has
+  the area of the field's contour at every third frame.
 """
 import os
 import sys
@@ -175,16 +176,12 @@ class Remeshing(unittest.TestCase):
         self.assertEqual(components[0], 1)
         self.assertEqual(components[-1], 2, 'the neck pinches in two')
 
-    @unittest.expectedFailure
-    def test_fluid_remeshing_stays_bounded(self):
-        """KNOWN BUG (Examples/RESULTS.md section 10): on the tiny dam break the remeshed mesh
-        grows without bound (1661, 1662, 1848, 5934, 161297 vertices over frames 0-4); a remeshed
-        mesh of the same surface should stay within twice its start's count over 3 frames."""
+    def fluid_tracker(self, topology):
+        """The tiny dam break (container bounds) with Remeshing on, labelled as in exp9."""
         import fluid
         source = fluid.particle_series.ParticleSeries(fluid.TINY_PVD)
         field = fluid.make_field(source, fluid.scene_info(fluid.TINY_PVD), 'container')
-        times = source.times
-        field.UpdateTimeStep(times[0])
+        field.UpdateTimeStep(source.times[0])
         x0 = vtk_to_numpy(source.frame(0).GetPoints().GetData()).astype(np.float64)
         labels = fluid.labels_of(x0)
         particles = fluid.Particles(source.frame(0), labels, int(labels.max() - labels.min() + 1))
@@ -192,12 +189,44 @@ class Remeshing(unittest.TestCase):
         tr.SetInputConnection(field.GetOutputPort())
         tr.SetSurfaceData(fluid.labelled_mesh(field.GetOutput(), particles))
         tr.SetRemeshing(True)
+        tr.SetTopologyChange(topology)
+        return tr, field, source.times
+
+    @staticmethod
+    def area(mesh):
+        p = vtk_to_numpy(mesh.GetPoints().GetData()).astype(np.float64)
+        t = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+        return 0.5 * np.linalg.norm(np.cross(p[t[:, 1]] - p[t[:, 0]], p[t[:, 2]] - p[t[:, 0]]),
+                                    axis=1).sum()
+
+    def test_fluid_remeshing_stays_bounded(self):
+        """The tiny dam break remeshed without topology change. It grew without bound before
+        splits were refused on edges off the surface and cut only as the longest edge of their
+        triangles (1661, 1662, 1848, 5934, 161297 vertices over frames 0-4); now 1661 to 1928
+        over frames 0-6 (the mesh folds where the fluid meets itself, so it grows slowly)."""
+        tr, _, times = self.fluid_tracker(False)
         tr.UpdateTimeStep(times[0])
         start = tr.GetOutput().GetNumberOfPoints()
-        for t in times[1:4]:
+        for t in times[1:7]:
             tr.UpdateTimeStep(t)
-            self.assertLessEqual(tr.GetOutput().GetNumberOfPoints(), 2 * start, f't = {t}')
+            out = tr.GetOutput()
+            self.assertLessEqual(out.GetNumberOfPoints(), 1.5 * start, f't = {t}')
+            self.assertGreater(vtk_to_numpy(out.GetFieldData().GetArray('RemeshSplits'))[-1], 0,
+                               'it does remesh')
 
+    def test_fluid_remeshing_with_topology_follows_the_field(self):
+        """With TopologyChange the remeshed dam break keeps the field's surface over all its
+        frames: the mesh's area within 10 % of the fresh contour's (no fold, no part inside the
+        fluid), and its vertices within 1.5 times the start's."""
+        tr, field, times = self.fluid_tracker(True)
+        tr.UpdateTimeStep(times[0])
+        start = tr.GetOutput().GetNumberOfPoints()
+        for t in times[1::3]:
+            tr.UpdateTimeStep(t)
+            out = tr.GetOutput()
+            fresh = self.area(contour(field.GetOutput()))
+            self.assertLess(abs(self.area(out) / fresh - 1.0), 0.1, f't = {t}')
+            self.assertLessEqual(out.GetNumberOfPoints(), 1.5 * start, f't = {t}')
 
 if __name__ == '__main__':
     unittest.main()
