@@ -1,7 +1,8 @@
 """Distributed tracking: the time of vtkSurfaceTracker on N MPI ranks (docs/PARALLEL.md), each
 rank on vtkSMPTools' Sequential backend, on the benchmark's rotation scene (vtkPaperSceneSource
 ROTATION -> vtkMetaballField on a G^3 grid, 120 frames per revolution, as surftrack_benchmark's
-rotation-G).
+rotation-G), with rigid completion (--method; band flow is not distributed: it gathers onto rank 0)
+and the tracker's other defaults.
 
     mpirun -np 1 pvbatch --symmetric Examples/benchmark/parallel_speedup.py --grid 256
     mpirun -np 2 pvbatch --symmetric Examples/benchmark/parallel_speedup.py --grid 256
@@ -12,7 +13,8 @@ pvserver do. Printed per rank: the tracker's own execution time (the sum of its 
 passes, the field's computation upstream excluded; wall and this process's CPU time: on a loaded
 machine the CPU time is what the rank's work cost) for the start and for the steps, the field's
 (vtkMetaballField, on the rank's piece with ghost levels), the owned vertices, the bytes sent to
-neighbouring ranks per step and the peak memory (max RSS). Rank 0 writes the owned points (sorted
+neighbouring ranks per step and the peak memory (max RSS); for a distributed run also the
+per-phase times (vtkSurfaceTracker::GetDistributedPhaseSeconds). Rank 0 writes the owned points (sorted
 by initial position) to OUT/npN.npz; --compare gives the largest distance between two runs.
 Needs PYTHONPATH with the build's surfacetracking package."""
 import argparse
@@ -38,10 +40,17 @@ def compare(a, b):
     return 0 if d <= 1e-9 else 1
 
 
+# --method: vtkSurfaceTracker's VelocityMethod values.
+METHODS = {'normal': 0, 'total': 1, 'curvature': 2, 'rigid': 3, 'band': 4}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--grid', type=int, default=256)
     parser.add_argument('--steps', type=int, default=3, help='tracking steps after the start')
+    parser.add_argument('--method', default='rigid', choices=sorted(METHODS),
+                        help='velocity method (default rigid completion, whatever the tracker\'s '
+                        'default: band flow is not distributed and gathers onto rank 0)')
     parser.add_argument('--out', default='out/parallel_speedup')
     parser.add_argument('--compare', nargs=2, metavar='NPZ')
     args = parser.parse_args()
@@ -70,6 +79,7 @@ def main():
     field.SetSampleDimensions(args.grid, args.grid, args.grid)
     field.SetInputConnection(scene.GetOutputPort())
     tracker = vtkSurfaceTracker()
+    tracker.SetVelocityMethod(METHODS[args.method])
     tracker.SetInputConnection(field.GetOutputPort())
 
     # Execution time of each algorithm's own RequestData passes.
@@ -112,8 +122,11 @@ def main():
     sent = (tracker.GetSentBytes() - sent0) / max(1, args.steps)
     out = tracker.GetOutput()
     ghosts = out.GetPointData().GetArray('vtkGhostType')
-    X = vtk_to_numpy(out.GetPoints().GetData()).astype(float)
-    D = vtk_to_numpy(out.GetPointData().GetArray('Displacement'))
+    if out.GetNumberOfPoints() > 0:
+        X = vtk_to_numpy(out.GetPoints().GetData()).astype(float)
+        D = vtk_to_numpy(out.GetPointData().GetArray('Displacement'))
+    else:  # an empty piece (a gathered run's other ranks)
+        X = D = np.zeros((0, 3))
     owned = np.ones(len(X), bool) if ghosts is None else (vtk_to_numpy(ghosts) & 1) == 0
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     per = max(1, args.steps)
@@ -128,7 +141,9 @@ def main():
         from vtkmodules.vtkCommonCore import vtkDoubleArray
         if rank != 0:
             controller.Send(numpy_to_vtk(np.array(values, float), deep=1), 0, 7201)
-            controller.Send(numpy_to_vtk(np.hstack(pieces[0]).ravel(), deep=1), 0, 7202)
+            # A leading count: an empty array would not arrive (a gathered run's empty piece).
+            flat = np.concatenate([[len(pieces[0][0])], np.hstack(pieces[0]).ravel()])
+            controller.Send(numpy_to_vtk(flat, deep=1), 0, 7202)
             return 0
         for r in range(1, ranks):
             a = vtkDoubleArray()
@@ -136,18 +151,19 @@ def main():
             rows.append(list(vtk_to_numpy(a)))
             b = vtkDoubleArray()
             controller.Receive(b, r, 7202)
-            v = vtk_to_numpy(b).reshape(-1, 6)
+            v = vtk_to_numpy(b)[1:].reshape(-1, 6)
             pieces.append((v[:, :3], v[:, 3:]))
     header = ('ranks rank  owned start s start cpu  s/step cpu/step field s/step field0 s'
               '  bytes/step  RSS MiB    wall s  load')
-    print('grid %d^3, %d steps, Sequential backend per rank; %s' % (
-        args.grid, args.steps, subprocess.run(['uptime'], capture_output=True, text=True)
-        .stdout.strip()))
+    print('grid %d^3, %d steps, velocity method %s, Sequential backend per rank, %s; %s' % (
+        args.grid, args.steps, args.method,
+        'distributed' if tracker.GetDistributed() else 'not distributed (gathered or one rank)',
+        subprocess.run(['uptime'], capture_output=True, text=True).stdout.strip()))
     print(header)
     for v in rows:
         print('%5d %4d %6d %7.2f %9.2f %7.3f %8.3f %12.3f %8.2f %11.0f %8.0f %9.2f %5.2f'
               % tuple(v[:13]))
-    if ranks > 1:
+    if ranks > 1 and tracker.GetDistributed():
         # Per rank, seconds of wall clock / CPU; the steps' phases per step. "exchanges" is the
         # time inside the messages and sums (transfer and waits), part of the other phases.
         print('distributed phases, s wall / s CPU (start: once; the others: per step)')
