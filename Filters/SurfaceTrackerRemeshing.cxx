@@ -138,6 +138,7 @@ MeshAttributes CarryArrays(
     input.values.insert(input.values.end(), x.data(), x.data() + 3);
   }
   attributes.point.push_back(std::move(input));
+  attributes.startPositions = static_cast<int>(attributes.point.size()) - 1;
   return attributes;
 }
 

@@ -35,8 +35,8 @@ constexpr const char* TrackedPointIdName = "TrackedPointId";
 
 /// Every numeric point and cell array of `mesh` as a channel (floating-point arrays Linear,
 /// integer ones Nearest: copied, never blended), then the input positions (#V, for Displacement)
-/// as a last Linear point channel. A one-component integer point array TrackedPointId gives the
-/// ids (and is not a channel).
+/// as a last Linear point channel (the remeshed start's points once remeshed: startPositions). A
+/// one-component integer point array TrackedPointId gives the ids (and is not a channel).
 MeshAttributes CarryArrays(
   vtkPolyData* mesh, const std::vector<Vec3>& inputPoints, CarriedArrays& carried);
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <numeric>
 
@@ -274,9 +275,23 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
   this->Cell = field.MeanSpacing();
   this->MeshChanged = options.remeshing.enabled;
   this->MaxVertices = this->VertexCap(field);
+  this->Rest.clear();
   if (options.remeshing.enabled)
   {
     this->Remesh(field, options.remeshing.initialIterations, Relaxation::All, {}, parallelFor);
+  }
+  if (options.remeshing.enabled || options.remeshing.topologyChange)
+  {
+    this->Rest = this->X; // the (remeshed) start is the shape fairing keeps
+  }
+  const int start = this->Attr.startPositions;
+  if (options.remeshing.enabled && start >= 0 && start < static_cast<int>(this->Attr.point.size()))
+  {
+    std::vector<double>& values = this->Attr.point[start].values;
+    for (size_t i = 0; i < this->X.size() && values.size() == 3 * this->X.size(); ++i)
+    {
+      std::copy_n(this->X[i].data(), 3, values.begin() + 3 * i);
+    }
   }
   this->DeriveConnectivity();
 }
@@ -314,6 +329,20 @@ void MeshTracker::ImportState(TrackerState state, std::vector<std::array<int, 3>
 void MeshTracker::DeriveConnectivity()
 {
   this->Ring = BuildRings(this->X, this->Tris);
+  if (this->Rest.size() == this->X.size())
+  {
+    // Where the rest positions are far from the current lengths (a contour patch of a topology
+    // change, whose closest old points may lie on either side of a fuse), the current length.
+    for (size_t i = 0; i + 1 < this->Ring.offsets.size(); ++i)
+    {
+      for (int k = this->Ring.offsets[i]; k < this->Ring.offsets[i + 1]; ++k)
+      {
+        const double rest = (this->Rest[i] - this->Rest[this->Ring.neighbours[k]]).norm();
+        double& length = this->Ring.restLengths[k];
+        length = rest >= 0.5 * length && rest <= 2.0 * length ? rest : length;
+      }
+    }
+  }
   this->Near = Neighbourhoods();
   if (this->Opt.velocity.method == VelocityMethod::RigidCompletion ||
     this->Opt.velocity.method == VelocityMethod::BandFlow)

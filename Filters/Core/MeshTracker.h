@@ -64,6 +64,11 @@ struct MeshAttributes
   std::vector<Channel> point;    ///< each #V tuples
   std::vector<Channel> cell;     ///< each #F tuples
   std::vector<std::int64_t> ids; ///< #V persistent ids, or empty: 0 .. #V-1
+  /// A 3-component point channel (its index, or -1) that Start() sets to the points of the
+  /// remeshed start (e.g. the positions a Displacement is measured from: the vertices of the
+  /// remeshed start are the material points there, where the input's positions interpolated on
+  /// them lie off the surface by the chords' sagitta).
+  int startPositions = -1;
 };
 
 /// What remeshing and topology change did in one Start() or Step().
@@ -191,8 +196,9 @@ public:
 
 private:
   /// Everything that follows from the points and triangles: the rings (rest lengths: the current
-  /// edge lengths) and, for rigid completion, the neighbourhoods. A change of the mesh's
-  /// connectivity calls it again.
+  /// edge lengths, or once the mesh changed the distances of the rest positions where they are
+  /// within a factor 2 of them) and, for rigid completion, the neighbourhoods. A change of the
+  /// mesh's connectivity calls it again.
   void DeriveConnectivity();
 
   /// Fairing after a step, on f1.
@@ -207,7 +213,8 @@ private:
   bool ChangeTopology(
     const GridField& field, const ParallelFor& parallelFor, std::vector<char>& active);
   /// The mesh, the attributes and the per-vertex state as one SurfaceMesh (the tracker's state
-  /// as its last five point channels), moved out of the tracker, and back.
+  /// as its last six point channels, the rest positions last), moved out of the tracker, and
+  /// back.
   SurfaceMesh Pack();
   void Unpack(SurfaceMesh&& mesh);
   /// The target edge length on `field`'s grid.
@@ -248,6 +255,10 @@ private:
   std::int64_t NextId = 0;
   MeshChanges Change;
   bool MeshChanged = false;
+  // Once the mesh changed: each vertex's position in the start's mesh (interpolated for new
+  // vertices), whose distances are fairing's rest lengths, so that they keep the start's shape
+  // through remeshing as they do without it. Empty until then.
+  std::vector<Vec3> Rest;
   std::size_t MaxVertices = 0;       // VertexCap at the start
   std::vector<AffineMotion> Motions; // BandFlow: the fits of the last step
 };

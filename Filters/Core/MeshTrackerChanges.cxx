@@ -71,14 +71,17 @@ SurfaceMesh MeshTracker::Pack()
   Channel determinacy{ "Determinacy", 1, ChannelMode::Linear, std::move(this->Det) };
   Channel fairing{ "FairingDisplacement", 1, ChannelMode::Linear, std::move(this->FairDisp) };
   Channel status{ "Status", 1, ChannelMode::Nearest, {} };
+  Channel rest{ "RestPosition", 3, ChannelMode::Linear, {} };
   m.locked.resize(n);
   for (size_t i = 0; i < n; ++i)
   {
     velocity.values.insert(velocity.values.end(), this->V[i].data(), this->V[i].data() + 3);
+    const Vec3& r = this->Rest.size() == n ? this->Rest[i] : m.points[i];
+    rest.values.insert(rest.values.end(), r.data(), r.data() + 3);
     status.values.push_back(static_cast<double>(this->Stat[i]));
     m.locked[i] = this->Stat[i] == VertexStatus::OutsideGrid || !m.points[i].allFinite();
   }
-  for (Channel* c : { &velocity, &residual, &determinacy, &fairing, &status })
+  for (Channel* c : { &velocity, &residual, &determinacy, &fairing, &status, &rest })
   {
     m.pointChannels.push_back(std::move(*c));
   }
@@ -88,7 +91,7 @@ SurfaceMesh MeshTracker::Pack()
 void MeshTracker::Unpack(SurfaceMesh&& m)
 {
   const size_t nv = m.points.size();
-  const size_t user = m.pointChannels.size() - 5;
+  const size_t user = m.pointChannels.size() - 6;
   const std::vector<double>& v = m.pointChannels[user].values;
   this->V.resize(nv);
   for (size_t i = 0; i < nv; ++i)
@@ -99,6 +102,12 @@ void MeshTracker::Unpack(SurfaceMesh&& m)
   this->Det = std::move(m.pointChannels[user + 2].values);
   this->FairDisp = std::move(m.pointChannels[user + 3].values);
   const std::vector<double>& st = m.pointChannels[user + 4].values;
+  const std::vector<double>& rest = m.pointChannels[user + 5].values;
+  this->Rest.resize(nv);
+  for (size_t i = 0; i < nv; ++i)
+  {
+    this->Rest[i] = Vec3(rest[3 * i], rest[3 * i + 1], rest[3 * i + 2]);
+  }
   this->Stat.resize(nv);
   for (size_t i = 0; i < nv; ++i)
   {

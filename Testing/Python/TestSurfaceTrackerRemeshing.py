@@ -112,11 +112,14 @@ class Remeshing(unittest.TestCase):
             u = vtk_to_numpy(pd.GetArray('u'))
             uv = vtk_to_numpy(pd.GetTCoords())
             if t == 0.0:
-                # Interpolated on chords, then moved onto the sphere-like blob: the chord error.
-                self.assertLess(np.abs(u - (x @ A + 0.5)).max(), 0.15 * h * np.linalg.norm(A))
-            # Everything rides with the material: u and uv against the carried start position.
-            self.assertLess(np.abs(u - (x0 @ A + 0.5)).max(), 1e-9)
-            self.assertLess(np.abs(uv - x0[:, :2]).max(), 1e-5)
+                # The remeshed start's vertices are the material points: no displacement yet.
+                self.assertLess(np.abs(x - x0).max(), 1e-12)
+            # Everything rides with the material: u and uv against the carried start position,
+            # within the chord error (they were interpolated on the input's chords, and the
+            # start positions are the remeshed vertices on the sphere-like blob).
+            chord = 0.15 * h
+            self.assertLess(np.abs(u - (x0 @ A + 0.5)).max(), chord * np.linalg.norm(A))
+            self.assertLess(np.abs(uv - x0[:, :2]).max(), chord * np.sqrt(2.0))
             counts = vtk_to_numpy(out.GetFieldData().GetArray('RemeshSplits'))
             self.assertEqual(len(counts), int(round(t * 60)) + 1)
         error = np.linalg.norm(x - pipe.exact(0.25, x0), axis=1).mean()
