@@ -91,9 +91,11 @@ def build_pipeline(scene="Rotation", grid=48, frames=60, revolutions=1.0, **trac
     return source, field, tracker
 
 
-def show_tracked(tracker, view, color_range=(0.0, 0.1)):
+def show_tracked(tracker, view, color_range=(0.0, 1.0)):
     """Shows the tracked mesh in `view` coloured by Determinacy over color_range (sigma_min /
-    sigma_max of the velocity system: about 0.04 on a ball, whose turning is invisible in f)."""
+    sigma_max of the velocity system; band flow, the default: of its neighbourhoods' translation
+    fits, low where the band shows one direction only; rigid completion: about 0.04 on a ball,
+    whose turning is invisible in f, so color_range (0, 0.1) suits it)."""
     display = simple.Show(tracker, view)
     simple.ColorBy(display, ("POINTS", "Determinacy"))
     lut = simple.GetColorTransferFunction("Determinacy")
@@ -110,9 +112,9 @@ def main(argv=None):
     parser.add_argument("--grid", type=int, default=48, help="grid points per axis (48)")
     parser.add_argument("--frames", type=int, default=60, help="frames per revolution (60)")
     parser.add_argument("--revolutions", type=float, default=0.5, help="time range (0.5)")
-    parser.add_argument("--velocity-method", default="Rigid completion",
-                        help="Normal, Total velocity, Curvature invariance or Rigid completion "
-                        "(the default)")
+    parser.add_argument("--velocity-method", default="Band flow",
+                        help="Normal, Total velocity, Curvature invariance, Rigid completion or "
+                        "Band flow (the default)")
     parser.add_argument("--fairing-iterations", type=int, default=10)
     parser.add_argument("--screenshots", type=int, default=4,
                         help="number of screenshots, evenly spread over the times (4)")

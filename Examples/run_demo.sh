@@ -8,6 +8,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/setup.sh
 out="${1:-out/demo}"
-"${BUILD_DIR:-build}/bin/surftrack" --scene rotation --method normal,total,curvature,rigid \
+"${BUILD_DIR:-build}/bin/surftrack" --scene rotation --method normal,total,curvature,rigid,band \
   --every 10 -o "$out"
 echo "results: $out/summary.csv and $out/<method>/tracked.pvd"

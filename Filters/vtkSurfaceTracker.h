@@ -21,15 +21,22 @@
  *  2. Velocity: the paper's 6 conditions (level set, total velocity, curvature invariance of K
  *     and H), each linear in v, scaled to velocity units and weighted, solved as a 6x3 linear
  *     least-squares problem by damped SVD (rank-deficiency safe). VelocityMethod picks the rows.
- *  3. Rigid completion (RIGID_COMPLETION, the default; beyond the paper): where the level-set and
+ *  3. Rigid completion (RIGID_COMPLETION; beyond the paper): where the level-set and
  *     curvature rows say nothing (a sphere turning, a surface of revolution), the velocity is
  *     completed by the rigid motion fitted to the rows of a material neighbourhood of radius
  *     NeighbourhoodRadius (found once, at the start, with vtkStaticPointLocator).
- *  4. Time stepping: explicit midpoint rule, then Newton projection onto the surface of frame n+1
- *     (paper Eq. 12).
+ *     Band flow (BAND_FLOW, the default; beyond the paper) replaces steps 1-3: the affine
+ *     motion of each material neighbourhood (at most 20 cells across) is fitted to the field's
+ *     band around the surface between the two frames (the level-set condition for every
+ *     iso-value near the surface, first derivatives only), and each vertex takes the mean of its
+ *     neighbourhoods' motions.
+ *  4. Time stepping: explicit midpoint rule (band flow: the fitted displacement), then Newton
+ *     projection onto the surface of frame n+1 (paper Eq. 12).
  *  5. Fairing (paper Sec. 3.4): FairingIterations passes of one-ring springs with the initial edge
  *     lengths in the tangent plane, put back onto the surface as FairingProjection says (after
- *     each pass, the paper's; one Newton step per pass; or once after the last pass).
+ *     each pass, the paper's; one Newton step per pass; or once after the last pass). With band
+ *     flow the rest lengths follow the fitted strain of each step, and fairing moves no vertex
+ *     farther than half the largest step of its one-ring.
  *
  * Time: UpdateTimeStep(t) gives the mesh advected from StartTime through every frame up to the
  * last time step <= t (the filter asks its input for each frame in turn with CONTINUE_EXECUTING).
@@ -140,8 +147,11 @@ public:
   ///@}
 
   ///@{
-  /// Which conditions determine the velocity. Default RIGID_COMPLETION: better than curvature
-  /// invariance (the paper's method) on every scene of the experiments (Examples/RESULTS.md).
+  /// Which conditions determine the velocity. Default BAND_FLOW: more accurate than rigid
+  /// completion (the previous default) and curvature invariance (the paper's method) on every
+  /// scene of experiments 1-4, and it follows non-rigid motion (Examples/RESULTS.md). It is not
+  /// distributed: under MPI a band-flow run gathers onto piece 0 with a warning (choose
+  /// RIGID_COMPLETION for a distributed run).
   vtkSetClampMacro(VelocityMethod, int, NORMAL_VELOCITY, BAND_FLOW);
   vtkGetMacro(VelocityMethod, int);
   void SetVelocityMethodToNormal() { this->SetVelocityMethod(NORMAL_VELOCITY); }

@@ -13,7 +13,7 @@ namespace
 // Scene and method names come from the module (vtkPaperSceneSource::GetSceneName,
 // vtkSurfaceTracker::GetVelocityMethodName), so the CLI, the viewer and Python agree.
 const Choices Methods =
-  ChoicesOf(vtkSurfaceTracker::GetVelocityMethodName, vtkSurfaceTracker::RIGID_COMPLETION + 1);
+  ChoicesOf(vtkSurfaceTracker::GetVelocityMethodName, vtkSurfaceTracker::BAND_FLOW + 1);
 const Choices Scenes = ChoicesOf(vtkPaperSceneSource::GetSceneName, vtkPaperSceneSource::SCREW + 1);
 const Choices Formulas = { { "kanatani", vtkSurfaceTracker::KANATANI },
   { "belyaev", vtkSurfaceTracker::BELYAEV } };

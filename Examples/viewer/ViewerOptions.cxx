@@ -20,8 +20,8 @@ const char* const Usage =
 
 const char* const Keys =
   "Keys:\n"
-  "  1 2 3 4    method: normal / total velocity / curvature invariance / rigid\n"
-  "             completion (restarts the run)\n"
+  "  1 2 3 4 5  method: normal / total velocity / curvature invariance / rigid completion /\n"
+  "             band flow (restarts the run)\n"
   "  F          fairing on/off (10 <-> 0 passes per step; restarts the run)\n"
   "  C          colouring: Determinacy (log scale, blue 1e-4 or less .. red 1) /\n"
   "             the checker painted on the first frame\n"
@@ -62,7 +62,7 @@ bool ParseViewerOptions(int argc, char* argv[], ViewerOptions& o)
   const Choices scenes =
     ChoicesOf(vtkPaperSceneSource::GetSceneName, vtkPaperSceneSource::SCREW + 1);
   const Choices methods =
-    ChoicesOf(vtkSurfaceTracker::GetVelocityMethodName, vtkSurfaceTracker::RIGID_COMPLETION + 1);
+    ChoicesOf(vtkSurfaceTracker::GetVelocityMethodName, vtkSurfaceTracker::BAND_FLOW + 1);
   const Choices colours = { { "determinacy", 0 }, { "checker", 1 } };
 
   CommandLine cl(Usage, Keys);

@@ -13,10 +13,10 @@
 struct ViewerOptions
 {
   int Scene = vtkPaperSceneSource::ROTATION;
-  int Grid = 48;                 ///< metaball field sampled on Grid^3 points
-  int FramesPerRevolution = 120; ///< scene time steps per revolution (per unit time)
-  double Revolutions = 3;        ///< length of the series, in revolutions
-  int Method = vtkSurfaceTracker::RIGID_COMPLETION;
+  int Grid = 48;                             ///< metaball field sampled on Grid^3 points
+  int FramesPerRevolution = 120;             ///< scene time steps per revolution (per unit time)
+  double Revolutions = 3;                    ///< length of the series, in revolutions
+  int Method = vtkSurfaceTracker::BAND_FLOW; ///< the tracker's default
   bool Checker = false; ///< colour by the painted checker instead of Determinacy
   int Width = 960;      ///< window size in screen coordinates
   int Height = 720;

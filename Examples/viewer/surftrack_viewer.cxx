@@ -117,6 +117,7 @@ int RunInteractive(GlfwVtkWindow& window, TrackingView& view)
       case '2':
       case '3':
       case '4':
+      case '5':
         guarded([&] { view.SetMethod(static_cast<int>(key - '1')); });
         break;
       case 'f':

@@ -117,7 +117,7 @@ GridField Smoothed(const GridField& field, double sigma, const ParallelFor& para
 
 void BandDisplacements(const GridField& f0, const GridField& f1, const std::vector<Vec3>& X,
   const Neighbourhoods& nb, const BandFlowOptions& options, std::vector<AffineMotion>& motions,
-  std::vector<BandResult>& results, const ParallelFor& parallelFor)
+  std::vector<BandResult>& results, const std::vector<char>& usable, const ParallelFor& parallelFor)
 {
   const size_t n = X.size();
   results.assign(n, BandResult());
@@ -171,7 +171,7 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
         const Vec3& x = X[samples[q]];
         Band& band = bands[q];
         band.first = static_cast<int>(q) * m;
-        if (!x.allFinite() || !g0.Evaluate(x, 1, jet))
+        if ((!usable.empty() && !usable[samples[q]]) || !x.allFinite() || !g0.Evaluate(x, 1, jet))
         {
           continue;
         }

@@ -65,11 +65,13 @@ struct BandResult
 /// neighbourhoods of RigidCompletion.h (their samples are the fit samples). motions (#V): the
 /// motion at each vertex, the weighted mean of its samples' fits (d_i = the displacement, B the
 /// mean of the linear parts), of the last step on input (the samples' start; any size: reset
-/// when it is not #V), of this step on output. results: #V.
+/// when it is not #V), of this step on output. results: #V. usable (#V, or empty: all): the
+/// vertices whose band may enter the fits (a point no triangle uses, or one off the surface, has
+/// no band of the surface: it takes its neighbourhood's motion and gives none).
 void BandDisplacements(const GridField& f0, const GridField& f1, const std::vector<Vec3>& X,
   const Neighbourhoods& neighbourhoods, const BandFlowOptions& options,
   std::vector<AffineMotion>& motions, std::vector<BandResult>& results,
-  const ParallelFor& parallelFor = SerialFor);
+  const std::vector<char>& usable = {}, const ParallelFor& parallelFor = SerialFor);
 }
 
 #endif

@@ -48,6 +48,30 @@ MeshRings BuildRings(
   return rings;
 }
 
+void StrainRestLengths(MeshRings& rings, const std::vector<Vec3>& X,
+  const std::vector<Mat3>& linear, const std::vector<char>& valid)
+{
+  const int nv = static_cast<int>(rings.offsets.size()) - 1;
+  for (int i = 0; i < nv; ++i)
+  {
+    for (int e = rings.offsets[i]; e < rings.offsets[i + 1]; ++e)
+    {
+      const int j = rings.neighbours[e];
+      const Vec3 u = X[j] - X[i];
+      const double len = u.norm();
+      if (!valid[i] || !valid[j] || !(len > 0.0))
+      {
+        continue;
+      }
+      const double stretch = (u + 0.5 * (linear[i] + linear[j]) * u).norm() / len;
+      if (std::isfinite(stretch))
+      {
+        rings.restLengths[e] *= std::clamp(stretch, 0.5, 2.0);
+      }
+    }
+  }
+}
+
 namespace
 {
 // The unit normal grad f / |grad f| at x; false where the field has none.
@@ -192,6 +216,37 @@ void FairThenProject(const GridField& field, double iso, const MeshRings& rings,
   });
   distribution.Sync({ Entries(X) });
 }
+}
+
+void BoundFairing(const GridField& field, double iso, const MeshRings& rings,
+  const std::vector<Vec3>& before, const std::vector<Vec3>& unfaired, double share,
+  const ProjectionLimits& projection, std::vector<Vec3>& X, const ParallelFor& parallelFor)
+{
+  std::vector<double> step(X.size());
+  for (std::size_t i = 0; i < X.size(); ++i)
+  {
+    const double len = (unfaired[i] - before[i]).norm();
+    step[i] = std::isfinite(len) ? len : 0.0;
+  }
+  parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      double largest = step[i];
+      for (int e = rings.offsets[i]; e < rings.offsets[i + 1]; ++e)
+      {
+        largest = std::max(largest, step[rings.neighbours[e]]);
+      }
+      const Vec3 move = X[i] - unfaired[i];
+      const double bound = share * largest;
+      const double len = move.norm();
+      if (!(len > bound) || !std::isfinite(len))
+      {
+        continue;
+      }
+      Vec3 z = unfaired[i] + (bound / len) * move;
+      X[i] = Projected(field, iso, projection, z) ? z : unfaired[i];
+    }
+  });
 }
 
 void FairMesh(const GridField& field, double iso, const MeshRings& rings,

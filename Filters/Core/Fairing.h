@@ -47,6 +47,25 @@ struct MeshRings
 MeshRings BuildRings(
   const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
 
+/// Carry the rest lengths with a strain: each edge (i, j), of direction u in X, is stretched by
+/// the mean of its ends' linear maps over the step, L_ij <- L_ij |(I + (B_i + B_j) / 2) u|
+/// (exact for an affine map, 1 for a rigid motion), by a factor kept within [1/2, 2]. Edges with
+/// an end whose map is not valid keep their length. So fairing restores the spacing of the
+/// material as the fitted motion deforms it, instead of the initial mesh's.
+void StrainRestLengths(MeshRings& rings, const std::vector<Vec3>& X,
+  const std::vector<Mat3>& linear, const std::vector<char>& valid);
+
+/// Bound what fairing did (X: the faired points, unfaired: the same before fairing, before: the
+/// same before the step): no vertex is moved by fairing farther than share times the largest
+/// step (unfaired - before) of its one-ring and itself, so that no vertex moves farther in a step
+/// than the motion the field showed there. A vertex over the bound is moved back along its
+/// fairing displacement to the bound and projected (within `projection`); if that projection
+/// fails, it goes back to its unfaired point.
+void BoundFairing(const GridField& field, double iso, const MeshRings& rings,
+  const std::vector<Vec3>& before, const std::vector<Vec3>& unfaired, double share,
+  const ProjectionLimits& projection, std::vector<Vec3>& X,
+  const ParallelFor& parallelFor = SerialFor);
+
 /// Fair the points X (#V) on the level set f = iso by `iterations` passes. strength (#V, each in
 /// [0,1]) is the fraction of the way each vertex moves toward its spring equilibrium per pass;
 /// vertices with strength 0 do not move. `scheme`: a projection within `projection` after each

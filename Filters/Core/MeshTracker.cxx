@@ -502,7 +502,25 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   if (options.velocity.method == VelocityMethod::BandFlow)
   {
     std::vector<BandResult> band;
-    BandDisplacements(f0, f1, this->X, this->Near, options.band, this->Motions, band, parallelFor);
+    // A point no triangle uses, or one that found no surface, gives no band to the fits.
+    std::vector<char> usable(n);
+    for (size_t i = 0; i < n; ++i)
+    {
+      usable[i] = !offSurface[i] && this->Ring.offsets[i] != this->Ring.offsets[i + 1];
+    }
+    BandDisplacements(
+      f0, f1, this->X, this->Near, options.band, this->Motions, band, usable, parallelFor);
+    if (options.band.strainRestLengths)
+    {
+      std::vector<Mat3> linear(n);
+      std::vector<char> valid(n);
+      for (size_t i = 0; i < n; ++i)
+      {
+        linear[i] = this->Motions[i].B;
+        valid[i] = this->Motions[i].valid && !offSurface[i];
+      }
+      StrainRestLengths(this->Ring, this->X, linear, valid);
+    }
     clock.Lap(&StepTimings::solve);
     r0.assign(n, VelocityResult());
     rh.assign(n, VelocityResult());
@@ -625,7 +643,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   this->Dist.Sync(Arrays(this->X)); // the fairing reads the ghosts' positions
   clock.Lap(&StepTimings::projection);
 
-  this->Fair(f1, parallelFor);
+  this->Fair(f1, x0, parallelFor);
   clock.Lap(&StepTimings::fairing);
 
   this->Change = MeshChanges();
@@ -651,7 +669,8 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   clock.Lap(&StepTimings::remeshing);
 }
 
-void MeshTracker::Fair(const GridField& f1, const ParallelFor& parallelFor)
+void MeshTracker::Fair(
+  const GridField& f1, const std::vector<Vec3>& before, const ParallelFor& parallelFor)
 {
   const FairingOptions& fairing = this->Opt.fairing;
   if (fairing.iterations <= 0 || !(fairing.stiffness > 0.0))
@@ -672,6 +691,11 @@ void MeshTracker::Fair(const GridField& f1, const ParallelFor& parallelFor)
   const ProjectionLimits fairingLimits = StepLimits(f1, fairing.projectionIterations);
   FairMesh(f1, this->Opt.iso, this->Ring, strength, fairing.iterations, fairing.projection,
     fairingLimits, this->X, parallelFor, this->Dist);
+  if (this->Opt.velocity.method == VelocityMethod::BandFlow && this->Opt.band.fairingShare > 0.0)
+  {
+    BoundFairing(f1, this->Opt.iso, this->Ring, before, unfaired, this->Opt.band.fairingShare,
+      fairingLimits, this->X, parallelFor);
+  }
   for (size_t i = 0; i < this->X.size(); ++i)
   {
     this->FairDisp[i] =

@@ -201,8 +201,9 @@ private:
   /// mesh's connectivity calls it again.
   void DeriveConnectivity();
 
-  /// Fairing after a step, on f1.
-  void Fair(const GridField& f1, const ParallelFor& parallelFor);
+  /// Fairing after a step, on f1; `before`: the points before the step (band flow bounds the
+  /// fairing by the steps, BandFlowOptions::fairingShare).
+  void Fair(const GridField& f1, const std::vector<Vec3>& before, const ParallelFor& parallelFor);
   /// Remesh on `field` (RemeshOptions from the tracker's), carrying the tracker's per-vertex state
   /// and the attributes; true when an operation changed the connectivity (the caller re-derives
   /// what follows from it).

@@ -33,9 +33,10 @@ enum class CurvatureFormula
 /// The per-vertex rows and their solve (Velocity.h).
 struct VelocityOptions
 {
-  /// Rigid completion: better than curvature invariance, the paper's method, on every scene of
-  /// the experiments (Examples/RESULTS.md).
-  VelocityMethod method = VelocityMethod::RigidCompletion;
+  /// Band flow: more accurate than rigid completion (the previous default) on every scene of
+  /// experiments 1-4, and it follows non-rigid motion (SPH fluids, an affine warp), where rigid
+  /// completion does not (Examples/RESULTS.md).
+  VelocityMethod method = VelocityMethod::BandFlow;
   CurvatureFormula formula = CurvatureFormula::Kanatani;
   /// Weight of the level-set row (all methods but Normal, which solves it exactly).
   double levelSetWeight = 1.0;
@@ -77,6 +78,14 @@ struct BandFlowOptions
   double maxRadius = 20.0;     ///< the neighbourhoods' largest radius, grid cells (0: no limit)
   double coarseSigma = 0.0;    ///< > 0: a first pass on the frames smoothed by this (cells)
   int coarseIterations = 1;    ///< iterations of that pass
+  /// The fairing springs' rest lengths carried with the fitted strain of each step
+  /// (StrainRestLengths in Fairing.h), so that fairing does not pull a deforming surface back
+  /// to the initial mesh's spacing.
+  bool strainRestLengths = true;
+  /// Fairing moves no vertex farther in a step than this fraction of the largest step of its
+  /// one-ring (BoundFairing in Fairing.h; 0: no bound). Band flow's steps carry the tangential
+  /// motion the field shows, so they bound what the mesh may do in a step.
+  double fairingShare = 0.5;
 };
 
 /// When fairing puts its vertices back onto the surface (Fairing.h).

@@ -320,7 +320,7 @@
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty command="SetVelocityMethod"
-                         default_values="3"
+                         default_values="4"
                          name="VelocityMethod"
                          number_of_elements="1">
         <!-- One Entry per vtkSurfaceTracker::VelocityMethods value; the rigid-completion
@@ -333,7 +333,7 @@
           <Entry text="Band flow" value="4" />
         </EnumerationDomain>
         <Documentation>
-          Which conditions determine the velocity. Default Rigid completion. Normal:
+          Which conditions determine the velocity. Default Band flow. Normal:
           v = -f_t grad f / |grad f|^2 (paper Eq. 4), no tangential part. Total velocity: level
           set and unit-normal invariance [Stam and Schmidt 2011]. Curvature invariance: all six
           rows (level set, total velocity, Gaussian and mean curvature invariance), weighted

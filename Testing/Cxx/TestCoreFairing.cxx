@@ -111,6 +111,84 @@ void TestScheme(const char* name, const GridField& field, const Band& band, doub
     CheckSmall(apart, agreement * moved, "the schemes agree");
   }
 }
+
+// StrainRestLengths: an affine map of the mesh carries the rest lengths to its edge lengths
+// (exactly where no edge is stretched beyond [1/2, 2]), a rotation leaves them as they were, and
+// an end without a valid map keeps its edges' lengths.
+void TestStrainRestLengths(const Band& band)
+{
+  const MeshRings rings = BuildRings(band.regular, band.triangles);
+  const size_t n = band.regular.size();
+  Mat3 A;
+  A << 1.3, 0.2, 0.0, 0.1, 0.9, 0.05, 0.0, -0.1, 1.1;
+  const Eigen::AngleAxisd turn(0.4, Vec3(1.0, 2.0, 3.0).normalized());
+  for (int kind = 0; kind < 2; ++kind)
+  {
+    const Mat3 map = kind == 0 ? A : turn.toRotationMatrix();
+    std::vector<Vec3> mapped(n);
+    for (size_t i = 0; i < n; ++i)
+      mapped[i] = map * band.regular[i];
+    MeshRings carried = rings;
+    StrainRestLengths(
+      carried, band.regular, std::vector<Mat3>(n, map - Mat3::Identity()), std::vector<char>(n, 1));
+    const MeshRings after = BuildRings(mapped, band.triangles);
+    double worst = 0.0, change = 0.0;
+    for (size_t e = 0; e < after.restLengths.size(); ++e)
+    {
+      worst = std::max(worst, std::abs(carried.restLengths[e] - after.restLengths[e]));
+      change = std::max(change, std::abs(carried.restLengths[e] - rings.restLengths[e]));
+    }
+    std::printf("strain rest lengths, %s: largest difference from the mapped mesh's %.1e, "
+                "change %.3f\n",
+      kind == 0 ? "affine map" : "rotation", worst, change);
+    CheckSmall(worst, 1e-12, "the rest lengths follow the map");
+    if (kind == 1)
+      CheckSmall(change, 1e-12, "a rotation keeps the rest lengths");
+  }
+  std::vector<char> valid(n, 1);
+  valid[0] = 0;
+  MeshRings carried = rings;
+  StrainRestLengths(carried, band.regular, std::vector<Mat3>(n, A - Mat3::Identity()), valid);
+  for (int e = rings.offsets[0]; e < rings.offsets[1]; ++e)
+    CheckSmall(carried.restLengths[e] - rings.restLengths[e], 0.0, "no map, no change");
+}
+
+// BoundFairing: no vertex is moved by fairing farther than share times the largest step of its
+// one-ring, the bounded ones stay on the surface, and with steps larger than the fairing's moves
+// nothing changes.
+void TestBoundFairing(const GridField& field, const Band& band)
+{
+  const MeshRings rings = BuildRings(band.regular, band.triangles);
+  const ProjectionLimits limits{ 10, 1e-12, 0.5 };
+  std::vector<Vec3> faired = band.jittered;
+  FairMesh(field, 0.0, rings, band.strength, 10, FairingProjection::EachPass, limits, faired);
+  for (const double stepLength : { 1e-3, 1.0 })
+  {
+    // Steps along the surface normal of the sphere (the points before the step inside it).
+    std::vector<Vec3> before(band.jittered.size());
+    for (size_t i = 0; i < before.size(); ++i)
+      before[i] = band.jittered[i] * (1.0 - stepLength);
+    std::vector<Vec3> X = faired;
+    BoundFairing(field, 0.0, rings, before, band.jittered, 0.5, limits, X);
+    double worst = 0.0;
+    for (size_t i = 0; i < X.size(); ++i)
+    {
+      double largest = (band.jittered[i] - before[i]).norm();
+      for (int e = rings.offsets[i]; e < rings.offsets[i + 1]; ++e)
+        largest = std::max(
+          largest, (band.jittered[rings.neighbours[e]] - before[rings.neighbours[e]]).norm());
+      worst = std::max(worst, (X[i] - band.jittered[i]).norm() / largest);
+    }
+    std::printf("bounded fairing, steps %.0e: fairing move up to %.3f of the one-ring's step, "
+                "%.1e from the unbounded, off the surface %.1e\n",
+      stepLength, worst, Largest(X, faired), OffSurface(field, X));
+    CheckSmall(OffSurface(field, X), 1e-10, "bounded fairing ends on the surface");
+    if (stepLength < 0.1)
+      Check(worst <= 0.5 + 1e-6, "fairing moves at most half the one-ring's step", worst);
+    else
+      CheckSmall(Largest(X, faired), 0.0, "steps larger than the fairing: no bound acts");
+  }
+}
 }
 
 int main()
@@ -134,5 +212,7 @@ int main()
     return Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
   });
   TestScheme("sphere", sphere, band, 0.05);
+  TestStrainRestLengths(band);
+  TestBoundFairing(sphere, band);
   return surftrack_test::Finish("TestCoreFairing");
 }

@@ -96,13 +96,21 @@ class BandFlow(unittest.TestCase):
         self.assertLess(abs(tra['band'] - tra['total']), 0.1 * tra['total'] + 0.002)
 
     def test_nonrigid_affine_without_fairing(self):
-        # measured: rigid 10.4 / 10.9, band 0.036 / 0.027 % sigma (mean / end); with the default
-        # fairing band flow is 3.4 % (the springs' rest lengths resist the strain)
+        # measured: rigid 10.4 / 10.9, band 0.036 / 0.027 % sigma (mean / end)
         size = dict(NonRigid.SIZE, params=dict(FairingIterations=0))
         e = {m: error('nonrigid', m, **size) for m in ('rigid', 'band')}
         self.assertLess(e['band'][0], 1.0)
         self.assertLess(e['band'][1], 1.0)
         self.assertLess(e['band'][0], 0.2 * e['rigid'][0])
+
+    def test_nonrigid_affine_with_fairing(self):
+        # The springs' rest lengths follow the fitted strain (BandFlowOptions::strainRestLengths):
+        # measured band 0.188 / 0.220 % sigma (mean / end) with the default fairing, against
+        # 3.91 / 3.21 with the initial rest lengths, which resist the strain; rigid 5.86 / 7.91.
+        e = {m: error('nonrigid', m, **NonRigid.SIZE) for m in ('rigid', 'band')}
+        self.assertLess(e['band'][0], 1.0)
+        self.assertLess(e['band'][1], 1.0)
+        self.assertLess(e['band'][0], 0.1 * e['rigid'][0])
 
 
 if __name__ == '__main__':

@@ -11,6 +11,10 @@ Measured at 0.2 / 0.6 / 1.0 s when these were written (tiny scene, container bou
 label bands, default method rigid completion): stopped 44 / 59 / 59 %; labels right 59 / 31 /
 58 % (ceiling 91 / 80 / 73 %, normal velocity 52 / 27 / 45 %); velocity error 0.69 / 0.66 / 0.89
 (normal velocity 0.65 / 0.50 / 0.88); largest step 2.3 / 0.6 / 6.0 times the fastest particle's.
+With band flow the default (strain-following, bounded fairing): none stopped; labels 75 / 62 /
+57 % (normal 50 / 26 / 45 %, ceiling 91 / 80 / 73 %); velocity error 0.18 / 0.28 / 0.36 (normal
+0.65 / 0.50 / 0.86: 0.27 / 0.56 / 0.41 of it, so the half is missed at 0.6 s); largest step 2.04
+times the fastest particle's (frame 13; the ceiling 1.15).
 """
 import unittest
 
@@ -62,10 +66,10 @@ class Targets(unittest.TestCase):
 
 
 class BandFlow(unittest.TestCase):
-    """The band-flow velocity (VelocityMethod BAND_FLOW, not the default): measured on this scene
-    at 0.2 / 0.6 / 1.0 s: labels 76 / 62 / 57 % (normal 50 / 26 / 45 %, ceiling 91 / 80 / 73 %),
-    velocity error 0.18 / 0.29 / 0.38 (normal 0.65 / 0.50 / 0.86), none stopped, largest step
-    2.9 times the fastest particle's."""
+    """The band-flow velocity (VelocityMethod BAND_FLOW, the default; by name, so that these hold
+    whatever the default): measured on this scene at 0.2 / 0.6 / 1.0 s: labels 75 / 62 / 57 %
+    (normal 50 / 26 / 45 %, ceiling 91 / 80 / 73 %), velocity error 0.18 / 0.28 / 0.36 (normal
+    0.65 / 0.50 / 0.86), none stopped, largest step 2.04 times the fastest particle's."""
 
     def test_no_vertex_lost(self):
         _, r = rows('band')

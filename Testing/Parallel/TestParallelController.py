@@ -41,22 +41,26 @@ for name in sys.argv[1:]:
     tracker = vtkSurfaceTracker()
     field = pu.field_of(reader, pvd)  # kept alive while the tracker runs
     tracker.SetInputConnection(field.GetOutputPort())
+    tracker.SetVelocityMethod(pu.DISTRIBUTED_METHOD)  # the default, band flow, gathers (below)
     tracker.UpdateTimeStep(times[-1], rank, ranks, 0)
     if not tracker.GetDistributed():
         failures.append('%s: rank %d did not track distributed' % (name, rank))
     piece = vtkPolyData()
     piece.DeepCopy(tracker.GetOutput())
-    for option in (('SetTopologyChange', True), ('SetVelocityMethod', 4)) if name == 'rotation' \
-            else ():
-        # Topology change and band flow are not distributed: the run gathers onto piece 0.
+    # Topology change (here with rigid completion) and band flow (also as the default, {}) are not
+    # distributed: the run gathers onto piece 0.
+    for options in ({'TopologyChange': True, 'VelocityMethod': pu.DISTRIBUTED_METHOD},
+                    {'VelocityMethod': vtkSurfaceTracker.BAND_FLOW}, {}) \
+            if name == 'rotation' else ():
         gathered = vtkSurfaceTracker()
         gathered.SetInputConnection(field.GetOutputPort())
-        getattr(gathered, option[0])(option[1])
+        for key, value in options.items():
+            getattr(gathered, 'Set' + key)(value)
         gathered.UpdateTimeStep(times[1], rank, ranks, 0)
         n = gathered.GetOutput().GetNumberOfPoints()
         if gathered.GetDistributed() or (n == 0) != (rank != 0):
             failures.append('%s with %s: rank %d distributed %d, %d points'
-                            % (name, option[0], rank, gathered.GetDistributed(), n))
+                            % (name, options or 'the defaults', rank, gathered.GetDistributed(), n))
     if rank != 0:
         controller.Send(piece, 0, TAG)
         continue
@@ -71,7 +75,8 @@ for name in sys.argv[1:]:
     append.Update()
     whole = append.GetOutput()
     report = {}
-    problems = pu.compare(whole, pu.serial_reference(pvd, times[-1]), report=report)
+    problems = pu.compare(whole, pu.serial_reference(pvd, times[-1], pu.DISTRIBUTED_METHOD),
+                          report=report)
     print('%s, %d ranks, pieces of %s points, largest distance %g%s, %d bytes sent by rank 0: %s'
           % (name, ranks, '+'.join(str(p.GetNumberOfPoints()) for p in [piece] + received),
              report.get('distance', float('nan')), ' (bitwise)' if report.get('bitwise') else '',

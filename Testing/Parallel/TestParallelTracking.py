@@ -34,7 +34,8 @@ for name in sys.argv[1:]:
         source = MetaballField(Input=reader, **pu.FLUID_FIELD)  # noqa: F821 (from the plugin)
     source.UpdatePipeline()  # as the GUI's Apply: the tracker's array list then knows the arrays
     tracker = SurfaceTracker(Input=source)  # noqa: F821 (from the plugin)
-    references = {t: pu.serial_reference(pvd, t) for t in (mid, end)}
+    tracker.VelocityMethod = pu.DISTRIBUTED_METHOD  # the default, band flow, gathers
+    references = {t: pu.serial_reference(pvd, t, pu.DISTRIBUTED_METHOD) for t in (mid, end)}
     for label, t in (('middle', mid), ('end', end), ('middle again', mid)):
         tracker.UpdatePipeline(t)
         result = servermanager.Fetch(tracker)

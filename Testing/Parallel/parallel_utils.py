@@ -83,6 +83,12 @@ def write_series(name, folder):
     return path, times
 
 
+# The velocity method of the distributed runs: the default, band flow, is not distributed (it
+# gathers onto piece 0 with a warning, vtkSurfaceTracker::NotDistributed; TestParallelController
+# checks that), so the distributed tracking is tested with rigid completion.
+DISTRIBUTED_METHOD = vtkSurfaceTracker.RIGID_COMPLETION
+
+
 def serial_reference(pvd, t, method=None):
     """The tracker on one process, plain VTK: ParaView's PVD reader class -> vtkSurfaceTracker,
     at time t. Returns a copy of the output (and keeps nothing else alive)."""

@@ -58,8 +58,8 @@ field.UpdatePipeline(scene_times[0])
 tracker = SurfaceTracker(Input=field)
 check(list(tracker.SelectInputScalars) == ["POINTS", "Metaball"],
       "SelectInputScalars defaults to the field's array: %s" % list(tracker.SelectInputScalars))
-check(tracker.SMProxy.GetProperty("VelocityMethod").GetElement(0) == 3,
-      "VelocityMethod defaults to Rigid completion (3)")
+check(tracker.SMProxy.GetProperty("VelocityMethod").GetElement(0) == 4,
+      "VelocityMethod defaults to Band flow (4)")
 tracker.VelocityMethod = "Curvature invariance"
 tracker.FairingIterations = 5
 check(tracker.GetProperty("VelocityMethod").GetData() == "Curvature invariance"

@@ -57,6 +57,7 @@ VARIANTS = [
     ("weights-iso", "screw", "curvature,rigid",
      ["--total-velocity-weight", "0.5", "--curvature-weight", "2", "--level-set-weight", "0.7",
       "--fairing-stiffness", "0.3", "--iso", "0.01"]),
+    ("band-2threads", "fused", "band", ["--fairing-iterations", "3", "--threads", "2"]),
 ]
 
 
@@ -77,7 +78,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--build", default="build", help="build folder with bin/surftrack")
     p.add_argument("--scenes", default="rotation,screw,translation")
-    p.add_argument("--methods", default="normal,total,curvature,rigid")
+    p.add_argument("--methods", default="normal,total,curvature,rigid,band")
     p.add_argument("--steps", type=int, default=12)
     p.add_argument("--grid", type=int, default=48)
     p.add_argument("--frames-per-revolution", type=int, default=120)
