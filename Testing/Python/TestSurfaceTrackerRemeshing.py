@@ -6,6 +6,7 @@ and the mesh following the field's topology.
   roles; the linear function stays linear within the chord error, labels are never blended,
   TrackedPointId is unique, the per-frame counts are there, and the material error (through
   Displacement) stays small.
+- The long rotation run: a whole revolution remeshed, the mesh's quality, size, ids and error.
 - Off (the default): the input's points and cells, no TrackedPointId, no counts.
 - Two balls fusing and parting again, and a dumbbell pinching in two (Examples/experiments/
   topology_scenes.py): at every third frame the mesh has the field's components, no
@@ -124,6 +125,39 @@ class Remeshing(unittest.TestCase):
             self.assertEqual(len(counts), int(round(t * 60)) + 1)
         error = np.linalg.norm(x - pipe.exact(0.25, x0), axis=1).mean()
         self.assertLess(error, 0.05, 'mean material error after a quarter revolution (sigma 1)')
+
+    def test_long_rotation(self):
+        """A whole revolution (120 steps) of the rotation, remeshed at the start and after any
+        step where an edge leaves [4/5, 4/3] L (a rigid motion with fairing rarely needs it):
+        the mesh stays good and its size steady, the ids unique, and the material error bounded
+        (with band flow, the default: 0.03 % of the ball radius at the end, max 0.08 %; with
+        rigid completion 2.72 %, 2.25 without remeshing; 40^3)."""
+        pipe = ScenePipeline(grid=40, frames=120, revolutions=1.0)
+        tr = pipe.tracker
+        tr.SetRemeshing(True)
+        tr.SetTopologyChange(False)
+        tr.UpdateTimeStep(0.0)
+        start = tr.GetOutput().GetNumberOfPoints()
+        q = [0.0] * 5
+        for t in pipe.times()[1:]:
+            tr.UpdateTimeStep(t)
+        out = tr.GetOutput()
+        vtkSurfaceMeshMeasures.MeasureQuality(out, q)
+        self.assertGreaterEqual(q[1], 20.0, 'min-angle 1st percentile after a revolution')
+        self.assertLessEqual(q[4] / q[2], 4.0, 'edge p99/p1 after a revolution')
+        self.assertLess(abs(out.GetNumberOfPoints() / start - 1.0), 0.1, 'steady size')
+        pd = out.GetPointData()
+        ids = vtk_to_numpy(pd.GetArray('TrackedPointId'))
+        self.assertEqual(len(np.unique(ids)), len(ids))
+        self.assertEqual(len(vtk_to_numpy(out.GetFieldData().GetArray('RemeshSplits'))), 121)
+        x = vtk_to_numpy(out.GetPoints().GetData())
+        x0 = x - vtk_to_numpy(pd.GetArray('Displacement'))
+        error = np.linalg.norm(x - pipe.exact(1.0, x0), axis=1)
+        print(f'\nlong rotation: {start} -> {len(x)} vertices, min-angle p1 {q[1]:.1f}, edge '
+              f'p99/p1 {q[4] / q[2]:.2f}, error mean {100 * error.mean():.2f} % max '
+              f'{100 * error.max():.2f} %')
+        self.assertLess(error.mean(), 0.003, 'mean material error after a revolution (sigma 1)')
+        self.assertLess(error.max(), 0.01)
 
     def track_topology(self, name, grid=40):
         scene = topology_scenes.make_scene(name)
