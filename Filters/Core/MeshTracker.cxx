@@ -1,5 +1,6 @@
 #include "MeshTracker.h"
 
+#include "MeshQuality.h"
 #include "Projection.h"
 #include "SurfaceRecovery.h"
 
@@ -283,6 +284,8 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
   if (options.remeshing.enabled || options.remeshing.topologyChange)
   {
     this->Rest = this->X; // the (remeshed) start is the shape fairing keeps
+    const double edge = MeasureQuality(this->X, this->Tris).edgeMedian;
+    this->StartEdge = std::isfinite(edge) ? edge : 0.0;
   }
   const int start = this->Attr.startPositions;
   if (options.remeshing.enabled && start >= 0 && start < static_cast<int>(this->Attr.point.size()))

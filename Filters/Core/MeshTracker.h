@@ -260,7 +260,8 @@ private:
   // vertices), whose distances are fairing's rest lengths, so that they keep the start's shape
   // through remeshing as they do without it. Empty until then.
   std::vector<Vec3> Rest;
-  std::size_t MaxVertices = 0;       // VertexCap at the start
+  std::size_t MaxVertices = 0; // VertexCap at the start
+  double StartEdge = 0.0;      // the start mesh's median edge length (topology change's coverage)
   std::vector<AffineMotion> Motions; // BandFlow: the fits of the last step
 };
 }

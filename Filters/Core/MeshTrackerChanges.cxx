@@ -172,9 +172,19 @@ bool MeshTracker::ChangeTopology(
   const GridField& field, const ParallelFor& parallelFor, std::vector<char>& active)
 {
   const std::int64_t firstNew = this->NextId;
+  const size_t moving = static_cast<size_t>(std::count_if(this->Stat.begin(), this->Stat.end(),
+    [](VertexStatus s) { return s == VertexStatus::Tracked || s == VertexStatus::Undetermined; }));
+  if (2 * moving < this->Stat.size())
+  {
+    return false; // most vertices stopped: a mesh that is not being tracked is left as it is
+  }
   TopologyOptions options;
   options.iso = this->Opt.iso;
-  options.coverage = std::max(2.0, this->TargetLength(field) / field.MeanSpacing() + 1.0);
+  // A surface cell is uncovered only beyond the mesh's own spacing (a coarse input mesh covers
+  // the surface between its vertices).
+  const double h = field.MeanSpacing();
+  options.coverage =
+    std::max({ 2.0, this->TargetLength(field) / h + 1.0, 1.5 * this->StartEdge / h });
   SurfaceMesh m = this->Pack();
   const TopologyResult result =
     surftrack::ChangeTopology(m, field, options, this->Contour, this->Search, parallelFor);

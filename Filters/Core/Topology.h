@@ -13,7 +13,9 @@
 // blocks of blockSize^3 cells:
 //  1. detect, and mark the blocks that hold any of:
 //     - a triangle off the surface: its centroid farther than offSurface (first-order distance
-//       |f - iso| / |grad f|), or where grad f vanishes;
+//       |f - iso| / |grad f|) and than chordFraction of its longest edge (so that a large
+//       triangle on a curved surface is not taken for one across a gap), or where grad f
+//       vanishes;
 //     - a part of the field's surface no triangle covers: a grid cell the level set crosses
 //       (its corner values straddle iso) with no vertex within coverage cells of it;
 //  2. the region: the marked blocks and their neighbours (26-connected), in connected groups;
@@ -55,9 +57,11 @@ struct TopologyOptions
 {
   double iso = 0.0;
   int blockSize = 4;       ///< cells per block side
-  double offSurface = 1.0; ///< cells: a triangle centroid farther from the surface is wrong
-  double coverage = 2.0;   ///< cells: a surface cell with no vertex this near is uncovered
-  int retries = 2;         ///< region growths before the global fallback
+  double offSurface = 1.0; ///< cells: a triangle centroid farther from the surface is wrong,
+  /// if also farther than this fraction of the triangle's longest edge (a chord's sagitta)
+  double chordFraction = 0.25;
+  double coverage = 2.0; ///< cells: a surface cell with no vertex this near is uncovered
+  int retries = 2;       ///< region growths before the global fallback
 };
 
 struct TopologyResult

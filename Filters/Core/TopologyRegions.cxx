@@ -35,8 +35,17 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
         continue; // outside the grid: the grid's edge is not a disagreement
       }
       const double g = jet.g.norm();
-      off[f] =
-        !(g > 0.0) || !std::isfinite(jet.f) || std::abs(jet.f - o.iso) > o.offSurface * h * g;
+      // Farther than offSurface cells, and than a chord of the triangle's size can be (a large
+      // triangle on a curved surface is not a disagreement; one across a gap has its centroid
+      // a third of the gap or more away, about a third of its longest edge).
+      double longest = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        longest = std::max(longest, (m.points[t[k]] - m.points[t[(k + 1) % 3]]).norm());
+      }
+      const double distance = std::abs(jet.f - o.iso) / g;
+      off[f] = !(g > 0.0) || !std::isfinite(jet.f) ||
+        (distance > o.offSurface * h && distance > o.chordFraction * longest);
     }
   });
   for (size_t f = 0; f < nf; ++f)
