@@ -299,36 +299,6 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
   this->DeriveConnectivity();
 }
 
-void MeshTracker::ExportState(TrackerState& state)
-{
-  state.X = std::move(this->X);
-  state.V = std::move(this->V);
-  state.Res = std::move(this->Res);
-  state.Det = std::move(this->Det);
-  state.FairDisp = std::move(this->FairDisp);
-  state.Stat = std::move(this->Stat);
-  state.Ring = std::move(this->Ring);
-  state.Near = std::move(this->Near);
-  *this = MeshTracker();
-}
-
-void MeshTracker::ImportState(TrackerState state, std::vector<std::array<int, 3>> triangles,
-  const TrackerOptions& options, double length, Distribution distribution)
-{
-  this->Opt = options;
-  this->Length = length;
-  this->Dist = std::move(distribution);
-  this->X = std::move(state.X);
-  this->V = std::move(state.V);
-  this->Res = std::move(state.Res);
-  this->Det = std::move(state.Det);
-  this->FairDisp = std::move(state.FairDisp);
-  this->Stat = std::move(state.Stat);
-  this->Ring = std::move(state.Ring);
-  this->Near = std::move(state.Near);
-  this->Tris = std::move(triangles);
-}
-
 void MeshTracker::DeriveConnectivity()
 {
   this->Ring = BuildRings(this->X, this->Tris);
