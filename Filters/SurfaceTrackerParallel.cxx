@@ -295,11 +295,10 @@ bool DistributedRun::Start(vtkImageData* image, vtkDataArray* scalars, GridField
   vtkPolyData* surface, const TrackerOptions& options, std::vector<std::string>& warnings,
   vtkPolyData* structure, std::string& error)
 {
-  if (options.velocity.method == VelocityMethod::BandFlow)
+  if (options.velocity.method == VelocityMethod::BandFlow && options.band.coarseSigma > 0.0)
   {
-    // Its fits and their warm start are per vertex of the whole mesh (BandFlow.h): not synced.
-    error = "band flow (VelocityMethod 4) does not support distributed tracking yet: track on one "
-            "process, or choose another velocity method";
+    // The coarse pass smooths whole frames (BandFlow.h), which a window does not hold.
+    error = "band flow's coarse pass is not distributed: track on one process";
     return false;
   }
   error = CheckWindow(

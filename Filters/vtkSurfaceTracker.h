@@ -43,9 +43,11 @@
  * The state is kept: a later request continues from the cached step; an earlier one, a change of
  * an input or of a parameter, or ResetCache() starts again from StartTime.
  *
- * Pieces (MPI, streaming): asked for its output in several pieces, the filter gathers: piece 0
- * reads the whole field and tracks the whole mesh, exactly as one piece would, and warns that it
- * does; the other pieces are empty, with every array (docs/PARALLEL.md).
+ * Pieces (MPI, streaming): asked for one piece per MPI process, the filter tracks distributed,
+ * each process its piece of the mesh, with the serial result. Otherwise (remeshing or topology
+ * change on, pieces that are not one per process) it gathers: piece 0 reads the whole field and
+ * tracks the whole mesh, exactly as one piece would, and warns that it does; the other pieces are
+ * empty, with every array (docs/PARALLEL.md).
  *
  * Output point arrays (added to every array of the input mesh): Velocity (3), NormalSpeed (along
  * the outward normal -grad f/|grad f|, i.e. fields larger inside, as metaballs and densities),
@@ -149,9 +151,8 @@ public:
   ///@{
   /// Which conditions determine the velocity. Default BAND_FLOW: more accurate than rigid
   /// completion (the previous default) and curvature invariance (the paper's method) on every
-  /// scene of experiments 1-4, and it follows non-rigid motion (Examples/RESULTS.md). It is not
-  /// distributed: under MPI a band-flow run gathers onto piece 0 with a warning (choose
-  /// RIGID_COMPLETION for a distributed run).
+  /// scene of experiments 1-4, and it follows non-rigid motion (Examples/RESULTS.md). Every
+  /// method is distributed under MPI (docs/PARALLEL.md).
   vtkSetClampMacro(VelocityMethod, int, NORMAL_VELOCITY, BAND_FLOW);
   vtkGetMacro(VelocityMethod, int);
   void SetVelocityMethodToNormal() { this->SetVelocityMethod(NORMAL_VELOCITY); }
@@ -394,11 +395,8 @@ private:
   bool StartDistributed(vtkImageData* image, vtkDataArray* scalars, vtkPolyData* surface);
   // Options whose runs gather onto piece 0 instead of running distributed (docs/PARALLEL.md):
   // remeshing and topology change (splits, collapses and flips near a piece boundary need an
-  // agreed order), band flow (its fits are per vertex of the whole mesh, not synced).
-  bool NotDistributed() const
-  {
-    return this->Remeshing || this->TopologyChange || this->VelocityMethod == BAND_FLOW;
-  }
+  // agreed order).
+  bool NotDistributed() const { return this->Remeshing || this->TopologyChange; }
   void Started();
   void AdvanceTracking();
   // The distributed run's state (null: not distributed).

@@ -16,10 +16,10 @@ using Vec12 = Eigen::Matrix<double, 12, 1>;
 using Mat9 = Eigen::Matrix<double, 9, 9>;
 using Vec9 = Eigen::Matrix<double, 9, 1>;
 
-// The band of one fit sample: its points, f0 there, and the scale 1 / |grad f0(x_s)| of its rows.
+// The band of one fit sample: f0 at its points, and the scale 1 / |grad f0(x_s)| of its rows (its
+// points are those of its slot in the flat arrays).
 struct Band
 {
-  int first = 0; // index of its first point in the flat arrays
   double scale = 0.0;
   bool valid = false;
 };
@@ -117,7 +117,8 @@ GridField Smoothed(const GridField& field, double sigma, const ParallelFor& para
 
 void BandDisplacements(const GridField& f0, const GridField& f1, const std::vector<Vec3>& X,
   const Neighbourhoods& nb, const BandFlowOptions& options, std::vector<AffineMotion>& motions,
-  std::vector<BandResult>& results, const std::vector<char>& usable, const ParallelFor& parallelFor)
+  std::vector<BandResult>& results, const std::vector<char>& usable, const ParallelFor& parallelFor,
+  const Distribution& distribution)
 {
   const size_t n = X.size();
   results.assign(n, BandResult());
@@ -125,7 +126,9 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
   {
     motions.assign(n, AffineMotion());
   }
-  if (nb.Empty())
+  // Distributed, every process makes the same syncs (also one without samples).
+  const bool distributed = distribution.Distributed();
+  if (nb.Empty() && !distributed)
   {
     return;
   }
@@ -139,39 +142,45 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
       bandOf[j] = 0;
     }
   }
+  // Each sample's slot in the per-sample arrays: its index among the samples, or distributed its
+  // vertex index (a ghost sample's entries are synced as vertex arrays from its owner, which
+  // computes them).
   for (size_t j = 0; j < n; ++j)
   {
     if (bandOf[j] == 0)
     {
-      bandOf[j] = static_cast<int>(samples.size());
+      bandOf[j] = static_cast<int>(distributed ? j : samples.size());
       samples.push_back(static_cast<int>(j));
     }
   }
+  const size_t slots = distributed ? n : samples.size();
+  const auto computed = [&](std::size_t q) { return distribution.Owns(samples[q]); };
   const int K = std::max(options.bandPoints, 0);
   const int m = 2 * K + 1;
   const double delta = options.bandSpacing * f0.MeanSpacing();
 
-  std::vector<AffineMotion> current(samples.size());
+  std::vector<AffineMotion> current(slots);
   for (size_t q = 0; q < samples.size(); ++q)
   {
-    current[q] = motions[samples[q]];
+    current[bandOf[samples[q]]] = motions[samples[q]];
   }
-  std::vector<double> residual(samples.size(), 0.0), determinacy(samples.size(), 0.0);
+  std::vector<double> residual(slots, 0.0), determinacy(slots, 0.0);
   // One pass on the frames (g0, g1): the band points, then warped Gauss-Newton iterations from
   // the samples' current fits (the last step's motion at each sample, or the last pass's).
   const auto pass = [&](const GridField& g0, const GridField& g1, int iterations) {
     // 1. The band points along each sample's normal, and f0 there.
-    std::vector<Band> bands(samples.size());
-    std::vector<Vec3> P(samples.size() * m);
-    std::vector<double> F0(samples.size() * m, 0.0);
+    std::vector<Band> bands(slots);
+    std::vector<Vec3> P(slots * m);
+    std::vector<double> F0(slots * m, 0.0);
     parallelFor(samples.size(), [&](std::size_t begin, std::size_t end) {
       Jet jet;
       for (std::size_t q = begin; q < end; ++q)
       {
         const Vec3& x = X[samples[q]];
-        Band& band = bands[q];
-        band.first = static_cast<int>(q) * m;
-        if ((!usable.empty() && !usable[samples[q]]) || !x.allFinite() || !g0.Evaluate(x, 1, jet))
+        Band& band = bands[bandOf[samples[q]]];
+        const int first = bandOf[samples[q]] * m;
+        if (!computed(q) || (!usable.empty() && !usable[samples[q]]) || !x.allFinite() ||
+          !g0.Evaluate(x, 1, jet))
         {
           continue;
         }
@@ -186,34 +195,35 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
         for (int k = 0; k < m; ++k)
         {
           const Vec3 p = ClampToBox(g0, x + ((k - K) * delta) * normal);
-          P[band.first + k] = p;
+          P[first + k] = p;
           band.valid = band.valid && g0.Evaluate(p, 0, jet) && std::isfinite(jet.f);
-          F0[band.first + k] = jet.f;
+          F0[first + k] = jet.f;
         }
       }
     });
 
     // 2. Warped Gauss-Newton: rows at the current warp, then the fit at every sample.
     std::vector<Row> rows(P.size());
-    std::vector<AffineMotion> next(samples.size());
+    std::vector<AffineMotion> next(slots);
     for (int it = 0; it < iterations; ++it)
     {
       parallelFor(samples.size(), [&](std::size_t begin, std::size_t end) {
         Jet jet;
         for (std::size_t q = begin; q < end; ++q)
         {
-          const Band& band = bands[q];
+          const int slot = bandOf[samples[q]];
+          const Band& band = bands[slot];
           const Vec3& xs = X[samples[q]];
-          const AffineMotion& motion = current[q];
+          const AffineMotion& motion = current[slot];
           for (int k = 0; k < m; ++k)
           {
-            Row& row = rows[band.first + k];
+            Row& row = rows[slot * m + k];
             row.valid = false;
             if (!band.valid)
             {
               continue;
             }
-            const Vec3& p = P[band.first + k];
+            const Vec3& p = P[slot * m + k];
             const Vec3 d = motion.valid ? motion.At(p, xs) : Vec3::Zero();
             const Vec3 w = ClampToBox(g1, p + d);
             if (!g1.Evaluate(w, 1, jet) || !std::isfinite(jet.f) || !jet.g.allFinite())
@@ -221,17 +231,34 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
               continue;
             }
             row.a = band.scale * jet.g;
-            row.mismatch = band.scale * (jet.f - F0[band.first + k]);
+            row.mismatch = band.scale * (jet.f - F0[slot * m + k]);
             row.b = row.a.dot(w - p) - row.mismatch;
             row.valid = true;
           }
         }
       });
+      // The ghost samples' rows (and, before the first fits, their bands) from their owners.
+      if (distributed)
+      {
+        const std::size_t points = static_cast<std::size_t>(m);
+        std::vector<VertexArray> arrays{ { rows.data(), points * sizeof(Row) } };
+        if (it == 0)
+        {
+          arrays.push_back(Entries(bands));
+          arrays.push_back({ P.data(), points * sizeof(Vec3) });
+        }
+        distribution.Sync(arrays);
+      }
       parallelFor(samples.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t q = begin; q < end; ++q)
         {
           const int s = samples[q];
-          next[q] = AffineMotion();
+          const int slot = bandOf[s];
+          next[slot] = AffineMotion();
+          if (!computed(q))
+          {
+            continue;
+          }
           // The neighbourhood's extent rho (weighted RMS distance of its samples), which scales
           // the linear part to a displacement.
           double sumW = 0.0, sumWD2 = 0.0;
@@ -255,20 +282,20 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
           double bb = 0.0, sumRows = 0.0;
           for (int e = nb.offsets[s]; e < nb.offsets[s + 1]; ++e)
           {
-            const Band& band = bands[bandOf[nb.samples[e]]];
-            if (!band.valid)
+            const int first = bandOf[nb.samples[e]] * m;
+            if (!bands[bandOf[nb.samples[e]]].valid)
             {
               continue;
             }
             const double w = nb.weights[e];
             for (int k = 0; k < m; ++k)
             {
-              const Row& row = rows[band.first + k];
+              const Row& row = rows[first + k];
               if (!row.valid)
               {
                 continue;
               }
-              const Vec3 y = (P[band.first + k] - X[s]) * invRho;
+              const Vec3 y = (P[first + k] - X[s]) * invRho;
               Vec12 phi;
               phi.head<3>() = row.a;
               for (int a = 0; a < 3; ++a)
@@ -295,18 +322,20 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
             theta.segment<3>(3 + 3 * a) = Bs.row(a).transpose();
           }
           const double rss = theta.dot(N * theta) - 2.0 * theta.dot(r) + bb;
-          next[q].t = t;
-          next[q].B = Bs * invRho;
-          next[q].valid = next[q].t.allFinite() && next[q].B.allFinite();
-          residual[q] = std::sqrt(std::max(rss, 0.0) / sumRows);
-          determinacy[q] = det;
+          next[slot].t = t;
+          next[slot].B = Bs * invRho;
+          next[slot].valid = next[slot].t.allFinite() && next[slot].B.allFinite();
+          residual[slot] = std::sqrt(std::max(rss, 0.0) / sumRows);
+          determinacy[slot] = det;
         }
       });
       for (size_t q = 0; q < samples.size(); ++q)
       {
-        current[q] = next[q];
+        current[bandOf[samples[q]]] = next[bandOf[samples[q]]];
       }
     }
+    // The ghost samples' fits, for the means at the owned vertices.
+    distribution.Sync({ Entries(current), Entries(residual), Entries(determinacy) });
   };
   if (options.coarseSigma > 0.0 && options.coarseIterations > 0)
   {
@@ -322,7 +351,7 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
     for (std::size_t i = begin; i < end; ++i)
     {
       BandResult& res = results[i];
-      if (!X[i].allFinite())
+      if (!distribution.Owns(i) || !X[i].allFinite())
       {
         continue;
       }
@@ -356,5 +385,6 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
       motions[i].valid = res.valid;
     }
   });
+  distribution.Sync({ Entries(motions) }); // the ghosts' motions (the strain of their edges)
 }
 }

@@ -220,7 +220,8 @@ void FairThenProject(const GridField& field, double iso, const MeshRings& rings,
 
 void BoundFairing(const GridField& field, double iso, const MeshRings& rings,
   const std::vector<Vec3>& before, const std::vector<Vec3>& unfaired, double share,
-  const ProjectionLimits& projection, std::vector<Vec3>& X, const ParallelFor& parallelFor)
+  const ProjectionLimits& projection, std::vector<Vec3>& X, const ParallelFor& parallelFor,
+  const Distribution& distribution)
 {
   std::vector<double> step(X.size());
   for (std::size_t i = 0; i < X.size(); ++i)
@@ -231,6 +232,10 @@ void BoundFairing(const GridField& field, double iso, const MeshRings& rings,
   parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
+      if (!distribution.Owns(i))
+      {
+        continue;
+      }
       double largest = step[i];
       for (int e = rings.offsets[i]; e < rings.offsets[i + 1]; ++e)
       {

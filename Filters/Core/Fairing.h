@@ -60,11 +60,12 @@ void StrainRestLengths(MeshRings& rings, const std::vector<Vec3>& X,
 /// step (unfaired - before) of its one-ring and itself, so that no vertex moves farther in a step
 /// than the motion the field showed there. A vertex over the bound is moved back along its
 /// fairing displacement to the bound and projected (within `projection`); if that projection
-/// fails, it goes back to its unfaired point.
+/// fails, it goes back to its unfaired point. Distributed: the owned vertices, from the ghosts'
+/// points before and after the step (synced by the caller).
 void BoundFairing(const GridField& field, double iso, const MeshRings& rings,
   const std::vector<Vec3>& before, const std::vector<Vec3>& unfaired, double share,
   const ProjectionLimits& projection, std::vector<Vec3>& X,
-  const ParallelFor& parallelFor = SerialFor);
+  const ParallelFor& parallelFor = SerialFor, const Distribution& distribution = Distribution());
 
 /// Fair the points X (#V) on the level set f = iso by `iterations` passes. strength (#V, each in
 /// [0,1]) is the fraction of the way each vertex moves toward its spring equilibrium per pass;

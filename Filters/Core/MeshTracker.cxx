@@ -465,7 +465,8 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
       offSurface[i] = onto(f0, this->X[i], normals[i]) ? 0 : 1;
     }
   });
-  this->Dist.Sync(Arrays(this->X)); // the rigid fits read the ghosts' positions
+  // The fits read the ghosts' positions (band flow's strain also their flags).
+  this->Dist.Sync({ Entries(this->X), Entries(offSurface) });
   clock.Lap(&StepTimings::projection);
 
   // The step of each vertex over the frame (steps), with the velocity it stands for (rh; r0 at
@@ -481,8 +482,8 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
     {
       usable[i] = !offSurface[i] && this->Ring.offsets[i] != this->Ring.offsets[i + 1];
     }
-    BandDisplacements(
-      f0, f1, this->X, this->Near, options.band, this->Motions, band, usable, parallelFor);
+    BandDisplacements(f0, f1, this->X, this->Near, options.band, this->Motions, band, usable,
+      parallelFor, this->Dist);
     if (options.band.strainRestLengths)
     {
       std::vector<Mat3> linear(n);
@@ -499,6 +500,10 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
     rh.assign(n, VelocityResult());
     for (size_t i = 0; i < n; ++i)
     {
+      if (!this->Dist.Owns(i))
+      {
+        continue; // a ghost's state comes from its owner
+      }
       if (band[i].valid && !offSurface[i] && this->Stat[i] != VertexStatus::OutsideGrid)
       {
         steps[i] = band[i].d;
@@ -667,7 +672,7 @@ void MeshTracker::Fair(
   if (this->Opt.velocity.method == VelocityMethod::BandFlow && this->Opt.band.fairingShare > 0.0)
   {
     BoundFairing(f1, this->Opt.iso, this->Ring, before, unfaired, this->Opt.band.fairingShare,
-      fairingLimits, this->X, parallelFor);
+      fairingLimits, this->X, parallelFor, this->Dist);
   }
   for (size_t i = 0; i < this->X.size(); ++i)
   {

@@ -122,6 +122,7 @@ struct TrackerState
   std::vector<VertexStatus> Stat;
   MeshRings Ring;
   Neighbourhoods Near;
+  std::vector<AffineMotion> Motions; ///< band flow's warm start (empty: none yet)
 };
 
 class MeshTracker

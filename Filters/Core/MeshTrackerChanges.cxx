@@ -213,6 +213,7 @@ void MeshTracker::ExportState(TrackerState& state)
   state.Stat = std::move(this->Stat);
   state.Ring = std::move(this->Ring);
   state.Near = std::move(this->Near);
+  state.Motions = std::move(this->Motions);
   *this = MeshTracker();
 }
 
@@ -230,6 +231,7 @@ void MeshTracker::ImportState(TrackerState state, std::vector<std::array<int, 3>
   this->Stat = std::move(state.Stat);
   this->Ring = std::move(state.Ring);
   this->Near = std::move(state.Near);
+  this->Motions = std::move(state.Motions);
   this->Tris = std::move(triangles);
 }
 }

@@ -214,6 +214,10 @@ void PartitionedMesh::Remap(TrackerState& state, const std::vector<GlobalId>& ne
   remap(state.Det, 0.0);
   remap(state.FairDisp, 0.0);
   remap(state.Stat, VertexStatus::Degenerate);
+  if (!state.Motions.empty())
+  {
+    remap(state.Motions, AffineMotion());
+  }
   this->Gid = newIds;
   this->IndexIds();
   this->Own = std::move(newOwned);
@@ -288,6 +292,33 @@ void PartitionedMesh::LocalConnectivity(TrackerState& state, const Previous* pre
     }
     ring.offsets[i + 1] = static_cast<int>(ring.neighbours.size());
     near.offsets[i + 1] = static_cast<int>(near.samples.size());
+  }
+}
+
+void PartitionedMesh::StoreRestLengths(const MeshRings& ring)
+{
+  // Each owned vertex's local ring is its global list without the ids that are not local, in
+  // order.
+  if (ring.offsets.size() != this->Gid.size() + 1)
+  {
+    return;
+  }
+  Connectivity& t = this->Topo;
+  for (size_t i = 0, o = 0; i < this->Gid.size(); ++i)
+  {
+    if (!this->Own[i])
+    {
+      continue;
+    }
+    int e = ring.offsets[i];
+    for (int g = t.ringOffsets[o]; g < t.ringOffsets[o + 1] && e < ring.offsets[i + 1]; ++g)
+    {
+      if (this->Gid[ring.neighbours[e]] == t.ringIds[g])
+      {
+        t.restLengths[g] = ring.restLengths[e++];
+      }
+    }
+    ++o;
   }
 }
 

@@ -204,6 +204,10 @@ public:
   /// indices. False on every process when a needed ghost is owned by no neighbour.
   bool RebuildGhosts(TrackerState& state, const std::vector<GlobalId>& extra = {});
 
+  /// Keeps the rest lengths of the owned vertices' rings (local indices, as RebuildGhosts made
+  /// them; changed since: band flow's strain) in the global lists that migrations carry.
+  void StoreRestLengths(const MeshRings& ring);
+
   /// Makes the ghosts' entries of the arrays (#local vertices each) equal to their owners'.
   void Sync(const std::vector<VertexArray>& arrays);
 

@@ -31,6 +31,7 @@ struct Migrant
   Vec3 x, input, v;
   double res, det, fair;
   VertexStatus stat;
+  AffineMotion motion; // band flow's warm start
   std::vector<GlobalId> ring, near;
   std::vector<double> rest, weights;
 };
@@ -91,6 +92,7 @@ long long PartitionedMesh::Migrate(TrackerState& state)
     m.det = state.Det[i];
     m.fair = state.FairDisp[i];
     m.stat = state.Stat[i];
+    m.motion = state.Motions.empty() ? AffineMotion() : state.Motions[i];
     const int o = ownedIndex[i];
     const Connectivity& t = this->Topo;
     m.ring.assign(t.ringIds.begin() + t.ringOffsets[o], t.ringIds.begin() + t.ringOffsets[o + 1]);
@@ -130,6 +132,7 @@ long long PartitionedMesh::Migrate(TrackerState& state)
   {
     Writer out(send[k]);
     out.Put(static_cast<long long>(leaving[k].size()));
+    out.Put(static_cast<char>(!state.Motions.empty()));
     for (int i : leaving[k])
     {
       const Migrant m = migrant(i);
@@ -141,6 +144,10 @@ long long PartitionedMesh::Migrate(TrackerState& state)
       out.Put(m.det);
       out.Put(m.fair);
       out.Put(m.stat);
+      if (!state.Motions.empty())
+      {
+        out.Put(m.motion);
+      }
       out.PutVector(m.ring);
       out.PutVector(m.rest);
       out.PutVector(m.near);
@@ -153,10 +160,13 @@ long long PartitionedMesh::Migrate(TrackerState& state)
   // The vertices that arrive, in id order, and their triangles.
   std::vector<Migrant> arrived;
   const size_t trianglesBefore = this->Tris.size();
+  bool motions = !state.Motions.empty(); // kept, when here or in an arrival
   for (size_t k = 0; k < nn; ++k)
   {
     Reader in(recv[k]);
     const long long count = in.Get<long long>();
+    const bool withMotions = in.Get<char>() != 0;
+    motions = motions || (withMotions && count > 0);
     for (long long c = 0; c < count; ++c)
     {
       Migrant m;
@@ -168,6 +178,10 @@ long long PartitionedMesh::Migrate(TrackerState& state)
       m.det = in.Get<double>();
       m.fair = in.Get<double>();
       m.stat = in.Get<VertexStatus>();
+      if (withMotions)
+      {
+        m.motion = in.Get<AffineMotion>();
+      }
       m.ring = in.GetVector<GlobalId>();
       m.rest = in.GetVector<double>();
       m.near = in.GetVector<GlobalId>();
@@ -198,15 +212,20 @@ long long PartitionedMesh::Migrate(TrackerState& state)
   }
   ids.reserve(count);
   next.Stat.reserve(count);
+  next.Motions.reserve(motions ? count : 0);
   topo.ringIds.reserve(this->Topo.ringIds.size());
   topo.restLengths.reserve(this->Topo.ringIds.size());
   topo.nearIds.reserve(this->Topo.nearIds.size());
   topo.nearWeights.reserve(this->Topo.nearIds.size());
   auto append = [&](GlobalId id, const Vec3& x, const Vec3& in, const Vec3& v, double res,
-                  double det, double fair, VertexStatus stat, const GlobalId* ring,
-                  const double* rest, size_t rings, const GlobalId* near, const double* weights,
-                  size_t nears) {
+                  double det, double fair, VertexStatus stat, const AffineMotion& motion,
+                  const GlobalId* ring, const double* rest, size_t rings, const GlobalId* near,
+                  const double* weights, size_t nears) {
     ids.push_back(id);
+    if (motions)
+    {
+      next.Motions.push_back(motion);
+    }
     input.push_back(in);
     next.X.push_back(x);
     next.V.push_back(v);
@@ -225,8 +244,8 @@ long long PartitionedMesh::Migrate(TrackerState& state)
   previous.index.reserve(count);
   auto arrive = [&](const Migrant& m) {
     previous.index.push_back(-1);
-    append(m.id, m.x, m.input, m.v, m.res, m.det, m.fair, m.stat, m.ring.data(), m.rest.data(),
-      m.ring.size(), m.near.data(), m.weights.data(), m.near.size());
+    append(m.id, m.x, m.input, m.v, m.res, m.det, m.fair, m.stat, m.motion, m.ring.data(),
+      m.rest.data(), m.ring.size(), m.near.data(), m.weights.data(), m.near.size());
   };
   const Connectivity& t = this->Topo;
   auto next_arrival = arrived.begin();
@@ -243,8 +262,9 @@ long long PartitionedMesh::Migrate(TrackerState& state)
     const int o = ownedIndex[i], r = t.ringOffsets[o], q = t.nearOffsets[o];
     previous.index.push_back(static_cast<int>(i));
     append(this->Gid[i], state.X[i], this->Input[i], state.V[i], state.Res[i], state.Det[i],
-      state.FairDisp[i], state.Stat[i], t.ringIds.data() + r, t.restLengths.data() + r,
-      static_cast<size_t>(t.ringOffsets[o + 1] - r), t.nearIds.data() + q, t.nearWeights.data() + q,
+      state.FairDisp[i], state.Stat[i], state.Motions.empty() ? AffineMotion() : state.Motions[i],
+      t.ringIds.data() + r, t.restLengths.data() + r, static_cast<size_t>(t.ringOffsets[o + 1] - r),
+      t.nearIds.data() + q, t.nearWeights.data() + q,
       static_cast<size_t>(t.nearOffsets[o + 1] - q));
   }
   for (; next_arrival != arrived.end(); ++next_arrival)

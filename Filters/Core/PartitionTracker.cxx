@@ -13,12 +13,21 @@ namespace surftrack
 {
 namespace
 {
-// The neighbourhood radius R of rigid completion (0 for the other methods).
-double FitRadius(const TrackerOptions& options, double length)
+// The neighbourhood radius R of rigid completion and band flow (as MeshTracker's: band flow's at
+// most maxRadius cells of the mean spacing `cell`); 0 for the other methods.
+double FitRadius(const TrackerOptions& options, double length, double cell)
 {
-  return options.velocity.method == VelocityMethod::RigidCompletion
-    ? options.rigid.neighbourhoodRadius * length
-    : 0.0;
+  const VelocityMethod method = options.velocity.method;
+  if (method != VelocityMethod::RigidCompletion && method != VelocityMethod::BandFlow)
+  {
+    return 0.0;
+  }
+  double radius = options.rigid.neighbourhoodRadius * length;
+  if (method == VelocityMethod::BandFlow && options.band.maxRadius > 0.0)
+  {
+    radius = std::min(radius, options.band.maxRadius * cell);
+  }
+  return radius;
 }
 
 std::vector<GlobalId> OwnedIds(const PartitionedMesh& part)
@@ -206,13 +215,13 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
     MedianCurvatureRadius(field, options.velocity.formula, s.X, s.Stat, part.MakeDistribution());
 
   // Neighbours: within the ghost layer, the fit radius and a margin for stretched edges.
-  const double radius = FitRadius(options, this->Length);
+  const double radius = FitRadius(options, this->Length, field.MeanSpacing());
   const double cell = part.Boxes().spacing.minCoeff();
   part.SetReach(ghostCells + 2 + static_cast<int>(std::ceil(radius / cell)));
   this->BuildRings(s);
   if (radius > 0.0)
   {
-    this->BuildNeighbourhoods(s, search);
+    this->BuildNeighbourhoods(s, search, radius);
   }
   if (!part.RebuildGhosts(s))
   {
@@ -283,13 +292,13 @@ void PartitionTracker::BuildRings(TrackerState& state)
   part.SetConnectivity(std::move(topo));
 }
 
-void PartitionTracker::BuildNeighbourhoods(TrackerState& state, const NeighbourSearch& search)
+void PartitionTracker::BuildNeighbourhoods(
+  TrackerState& state, const NeighbourSearch& search, double radius)
 {
   PartitionedMesh& part = *this->P;
   Communicator& comm = part.Comm();
   const Decomposition& boxes = part.Boxes();
   const std::vector<int>& neighbours = part.NeighbourRanks();
-  const double radius = FitRadius(this->Opt, this->Length);
   const double reach = radius * (1.0 + 1e-6) + 1e-9 * boxes.spacing.mean();
 
   // Every finite point within R of this box: the owned ones, and those the neighbours send.
@@ -516,6 +525,7 @@ void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
   }
   TrackerState s;
   this->T.ExportState(s);
+  this->P->StoreRestLengths(s.Ring); // band flow carries them with the strain
   this->Stuck += this->P->Migrate(s);
   PhaseTimer timer(this->Spent, PartitionTimes::Import);
   // The new ghosts' entries: the next step reads ghost positions before its first exchange (the

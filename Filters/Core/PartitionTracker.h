@@ -29,7 +29,8 @@ public:
   /// Starts on the first frame (a window of the grid holding this process's box and
   /// ghostCells more cells on each side): keeps the points in this box, projects them, moves
   /// those the projection took out of it, measures the length scale over all processes, builds
-  /// the rings and (rigid completion) the fit neighbourhoods exactly as the serial run does.
+  /// the rings and (rigid completion, band flow) the fit neighbourhoods exactly as the serial
+  /// run does.
   /// False on every process when no process has a point.
   bool Start(const GridField& field, Mesh mesh, const TrackerOptions& options, int ghostCells,
     const ParallelFor& parallelFor = SerialFor, const NeighbourSearch& search = ExhaustiveSearch);
@@ -70,7 +71,7 @@ public:
 private:
   // The start's pieces.
   void BuildRings(TrackerState& state);
-  void BuildNeighbourhoods(TrackerState& state, const NeighbourSearch& search);
+  void BuildNeighbourhoods(TrackerState& state, const NeighbourSearch& search, double radius);
 
   PartitionTimes Spent;
   TimedCommunicator Timed;

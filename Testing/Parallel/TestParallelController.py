@@ -2,9 +2,9 @@
 global controller is ParaView's vtkMPIController): on each rank a vtkSurfaceTracker on ParaView's
 PVD reader class asks for its piece (UpdateTimeStep(t, rank, N, 0)); the pieces are sent to rank 0
 through the controller, which compares their union with a serial run of its own (piece 0 of 1):
-the same number of points, every point within 1e-9, every point array equal; every rank checks
-that it tracked distributed (not gathered), and that with topology change or band flow the
-rotation gathers onto piece 0 instead.
+the same number of points, every point within 1e-9, every point array equal, with band flow (the
+default) and rigid completion; every rank checks that it tracked distributed (not gathered), and
+that with topology change or remeshing the rotation gathers onto piece 0 instead.
 
 Usage: mpirun -np N pvbatch --symmetric TestParallelController.py SCENE [SCENE ...]"""
 import os
@@ -38,19 +38,23 @@ for name in sys.argv[1:]:
     reader.SetFileName(pvd)
     reader.UpdateInformation()
     times = list(reader.GetOutputInformation(0).Get(SDDP.TIME_STEPS()))
-    tracker = vtkSurfaceTracker()
-    field = pu.field_of(reader, pvd)  # kept alive while the tracker runs
-    tracker.SetInputConnection(field.GetOutputPort())
-    tracker.SetVelocityMethod(pu.DISTRIBUTED_METHOD)  # the default, band flow, gathers (below)
-    tracker.UpdateTimeStep(times[-1], rank, ranks, 0)
-    if not tracker.GetDistributed():
-        failures.append('%s: rank %d did not track distributed' % (name, rank))
-    piece = vtkPolyData()
-    piece.DeepCopy(tracker.GetOutput())
-    # Topology change (here with rigid completion) and band flow (also as the default, {}) are not
+    field = pu.field_of(reader, pvd)  # kept alive while the trackers run
+    pieces, sent = {}, {}
+    for method_name, method in pu.DISTRIBUTED_METHODS.items():
+        tracker = vtkSurfaceTracker()
+        tracker.SetInputConnection(field.GetOutputPort())
+        if method != vtkSurfaceTracker.BAND_FLOW:
+            tracker.SetVelocityMethod(method)  # else the default
+        tracker.UpdateTimeStep(times[-1], rank, ranks, 0)
+        if not tracker.GetDistributed():
+            failures.append('%s, %s: rank %d did not track distributed' % (name, method_name, rank))
+        pieces[method_name] = vtkPolyData()
+        pieces[method_name].DeepCopy(tracker.GetOutput())
+        sent[method_name] = tracker.GetSentBytes()
+    # Topology change (with the default, band flow) and remeshing (with rigid completion) are not
     # distributed: the run gathers onto piece 0.
-    for options in ({'TopologyChange': True, 'VelocityMethod': pu.DISTRIBUTED_METHOD},
-                    {'VelocityMethod': vtkSurfaceTracker.BAND_FLOW}, {}) \
+    for options in ({'TopologyChange': True},
+                    {'Remeshing': True, 'VelocityMethod': vtkSurfaceTracker.RIGID_COMPLETION}) \
             if name == 'rotation' else ():
         gathered = vtkSurfaceTracker()
         gathered.SetInputConnection(field.GetOutputPort())
@@ -62,28 +66,33 @@ for name in sys.argv[1:]:
             failures.append('%s with %s: rank %d distributed %d, %d points'
                             % (name, options or 'the defaults', rank, gathered.GetDistributed(), n))
     if rank != 0:
-        controller.Send(piece, 0, TAG)
+        for method_name in pu.DISTRIBUTED_METHODS:
+            controller.Send(pieces[method_name], 0, TAG)
         continue
-    append = vtkAppendPolyData()
-    append.AddInputData(piece)
-    received = []
-    for source in range(1, ranks):
-        other = vtkPolyData()
-        controller.Receive(other, source, TAG)
-        received.append(other)
-        append.AddInputData(other)
-    append.Update()
-    whole = append.GetOutput()
-    report = {}
-    problems = pu.compare(whole, pu.serial_reference(pvd, times[-1], pu.DISTRIBUTED_METHOD),
-                          report=report)
-    print('%s, %d ranks, pieces of %s points, largest distance %g%s, %d bytes sent by rank 0: %s'
-          % (name, ranks, '+'.join(str(p.GetNumberOfPoints()) for p in [piece] + received),
-             report.get('distance', float('nan')), ' (bitwise)' if report.get('bitwise') else '',
-             tracker.GetSentBytes(),
-             'FAILED: ' + '; '.join(problems) if problems else 'equal to serial'))
-    failures += ['%s: %s' % (name, p) for p in problems]
-    if not problems:
+    passed = True
+    for method_name, method in pu.DISTRIBUTED_METHODS.items():
+        append = vtkAppendPolyData()
+        append.AddInputData(pieces[method_name])
+        received = []
+        for source in range(1, ranks):
+            other = vtkPolyData()
+            controller.Receive(other, source, TAG)
+            received.append(other)
+            append.AddInputData(other)
+        append.Update()
+        whole = append.GetOutput()
+        report = {}
+        problems = pu.compare(whole, pu.serial_reference(pvd, times[-1], method), report=report)
+        print('%s, %s, %d ranks, pieces of %s points, largest distance %g%s, %d bytes sent by '
+              'rank 0: %s'
+              % (name, method_name, ranks,
+                 '+'.join(str(p.GetNumberOfPoints()) for p in [pieces[method_name]] + received),
+                 report.get('distance', float('nan')), ' (bitwise)' if report.get('bitwise') else '',
+                 sent[method_name],
+                 'FAILED: ' + '; '.join(problems) if problems else 'equal to serial'))
+        failures += ['%s, %s: %s' % (name, method_name, p) for p in problems]
+        passed = passed and not problems
+    if passed:
         # Every rank has read the series (they sent their pieces): a passed scene's goes.
         shutil.rmtree(folder, ignore_errors=True)
 

@@ -3,7 +3,8 @@ read by ParaView's own reader, which splits the grid between the ranks, fetched 
 compared with the tracker run serially in this process (plain VTK, same reader class): the same
 number of points, none stopped that the serial run moves, every point within 1e-9 of its serial
 position (matched by initial position) and every point array equal. At the middle time, then the
-last (continuing from the cache), then the middle again (going back restarts).
+last (continuing from the cache), then the middle again (going back restarts). With band flow
+(the default) and rigid completion.
 
 Usage: mpirun -np N pvbatch TestParallelTracking.py SCENE [SCENE ...]   (parallel_utils.SCENES)
 Environment: SURFACETRACKING_PLUGIN (the plugin .so), PYTHONPATH with the surfacetracking package
@@ -33,20 +34,23 @@ for name in sys.argv[1:]:
     if name == pu.FLUID:
         source = MetaballField(Input=reader, **pu.FLUID_FIELD)  # noqa: F821 (from the plugin)
     source.UpdatePipeline()  # as the GUI's Apply: the tracker's array list then knows the arrays
-    tracker = SurfaceTracker(Input=source)  # noqa: F821 (from the plugin)
-    tracker.VelocityMethod = pu.DISTRIBUTED_METHOD  # the default, band flow, gathers
-    references = {t: pu.serial_reference(pvd, t, pu.DISTRIBUTED_METHOD) for t in (mid, end)}
-    for label, t in (('middle', mid), ('end', end), ('middle again', mid)):
-        tracker.UpdatePipeline(t)
-        result = servermanager.Fetch(tracker)
-        report = {}
-        problems = pu.compare(result, references[t], report=report)
-        print('%s, %d ranks, %s (t = %.4g): %d points (%s), largest distance %g%s: %s'
-              % (name, ranks, label, t, len(pu.owned_points(result)), pu.status_summary(result),
-                 report.get('distance', float('nan')), ' (bitwise)' if report.get('bitwise') else '',
-                 'FAILED: ' + '; '.join(problems) if problems else 'equal to serial'))
-        failures += ['%s %s: %s' % (name, label, p) for p in problems]
-    Delete(tracker)
+    for method_name, method in pu.DISTRIBUTED_METHODS.items():
+        tracker = SurfaceTracker(Input=source)  # noqa: F821 (from the plugin)
+        if method != pu.vtkSurfaceTracker.BAND_FLOW:
+            tracker.VelocityMethod = method  # else the default
+        references = {t: pu.serial_reference(pvd, t, method) for t in (mid, end)}
+        for label, t in (('middle', mid), ('end', end), ('middle again', mid)):
+            tracker.UpdatePipeline(t)
+            result = servermanager.Fetch(tracker)
+            report = {}
+            problems = pu.compare(result, references[t], report=report)
+            print('%s, %s, %d ranks, %s (t = %.4g): %d points (%s), largest distance %g%s: %s'
+                  % (name, method_name, ranks, label, t, len(pu.owned_points(result)),
+                     pu.status_summary(result), report.get('distance', float('nan')),
+                     ' (bitwise)' if report.get('bitwise') else '',
+                     'FAILED: ' + '; '.join(problems) if problems else 'equal to serial'))
+            failures += ['%s %s %s: %s' % (name, method_name, label, p) for p in problems]
+        Delete(tracker)
     if source is not reader:
         Delete(source)
     Delete(reader)

@@ -83,10 +83,12 @@ def write_series(name, folder):
     return path, times
 
 
-# The velocity method of the distributed runs: the default, band flow, is not distributed (it
-# gathers onto piece 0 with a warning, vtkSurfaceTracker::NotDistributed; TestParallelController
-# checks that), so the distributed tracking is tested with rigid completion.
-DISTRIBUTED_METHOD = vtkSurfaceTracker.RIGID_COMPLETION
+# The velocity methods of the distributed runs: the default, band flow (its fits synced between
+# the ranks), and rigid completion (the previous default). Remeshing and topology change gather
+# onto piece 0 with a warning (vtkSurfaceTracker::NotDistributed; TestParallelController checks
+# that).
+DISTRIBUTED_METHODS = {'band flow': vtkSurfaceTracker.BAND_FLOW,
+                       'rigid completion': vtkSurfaceTracker.RIGID_COMPLETION}
 
 
 def serial_reference(pvd, t, method=None):
