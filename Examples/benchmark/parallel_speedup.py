@@ -1,8 +1,7 @@
 """Distributed tracking: the time of vtkSurfaceTracker on N MPI ranks (docs/PARALLEL.md), each
 rank on vtkSMPTools' Sequential backend, on the benchmark's rotation scene (vtkPaperSceneSource
 ROTATION -> vtkMetaballField on a G^3 grid, 120 frames per revolution, as surftrack_benchmark's
-rotation-G), with rigid completion (--method; band flow is not distributed: it gathers onto rank 0)
-and the tracker's other defaults.
+rotation-G), with the tracker's defaults (band flow; --method for another velocity method).
 
     mpirun -np 1 pvbatch --symmetric Examples/benchmark/parallel_speedup.py --grid 256
     mpirun -np 2 pvbatch --symmetric Examples/benchmark/parallel_speedup.py --grid 256
@@ -48,9 +47,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--grid', type=int, default=256)
     parser.add_argument('--steps', type=int, default=3, help='tracking steps after the start')
-    parser.add_argument('--method', default='rigid', choices=sorted(METHODS),
-                        help='velocity method (default rigid completion, whatever the tracker\'s '
-                        'default: band flow is not distributed and gathers onto rank 0)')
+    parser.add_argument('--method', default='band', choices=sorted(METHODS),
+                        help='velocity method (default band flow, the tracker\'s)')
     parser.add_argument('--out', default='out/parallel_speedup')
     parser.add_argument('--compare', nargs=2, metavar='NPZ')
     args = parser.parse_args()
