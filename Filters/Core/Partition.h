@@ -3,10 +3,10 @@
 // the VTK adapter implements on vtkMultiProcessController (SurfaceTrackerParallel.h).
 //
 // Each process owns the vertices whose position lies in its box of grid cells, and holds ghost
-// copies of the other processes' vertices its own read: their one-rings, their rigid-completion
-// fit samples, the vertices of the triangles it outputs. Local vertices (owned and ghosts) are
-// sorted by global id, the serial run's vertex order, so that every sum over a ring or a
-// neighbourhood has the serial terms in the serial order. Messages go to neighbours only: the
+// copies of the other processes' vertices its own read: their one-rings, their fit samples (rigid
+// completion, band flow), the vertices of the triangles it outputs. Local vertices (owned and
+// ghosts) are sorted by global id, the serial run's vertex order, so that every sum over a ring or
+// a neighbourhood has the serial terms in the serial order. Messages go to neighbours only: the
 // processes whose boxes lie within a reach of cells.
 #ifndef SurfaceTracking_Partition_h
 #define SurfaceTracking_Partition_h
