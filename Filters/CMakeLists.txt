@@ -16,6 +16,7 @@ add_library(SurfaceTrackingCore OBJECT
   Core/Projection.cxx
   Core/Remesh.cxx
   Core/RemeshMesh.cxx
+  Core/RestLengths.cxx
   Core/RigidCompletion.cxx
   Core/Seams.cxx
   Core/SurfaceRecovery.cxx

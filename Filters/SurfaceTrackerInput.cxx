@@ -362,7 +362,8 @@ std::string OutsideGridWarning(vtkImageData* image, std::size_t outside, std::si
   std::ostringstream s;
   s << outside << " of the " << total << " vertices of the surface input lie outside the field's "
     << "grid (bounds " << b[0] << ".." << b[1] << ", " << b[2] << ".." << b[3] << ", " << b[4]
-    << ".." << b[5] << "): they stay as given (Status OUTSIDE_GRID); a larger grid tracks them";
+    << ".." << b[5] << "): they stay as given (Status OUTSIDE_GRID), and topology change leaves "
+    << "such a mesh as it is; a larger grid tracks them";
   return s.str();
 }
 

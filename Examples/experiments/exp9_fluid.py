@@ -37,8 +37,9 @@ def build_parser():
     p.add_argument('--scenes', default=','.join(SCENES), help='default %(default)s')
     p.add_argument('--methods', default=','.join(METHODS),
                    help='tracker velocity methods by name (default %(default)s), each with '
-                   'optional variants +remesh (Remeshing) and +topology (TopologyChange), e.g. '
-                   'rigid+remesh+topology; the ceiling is always added')
+                   'optional variants +remesh (Remeshing on), +topology (TopologyChange on) '
+                   'and +fixed (TopologyChange off), e.g. band+remesh+topology; the ceiling is '
+                   'always added')
     p.add_argument('--bounds', default=','.join(fluid.BOUNDS), help='field boxes: %s' %
                    '; '.join('%s = %s' % kv for kv in fluid.BOUNDS.items()))
     p.add_argument('--cache', default=os.path.join(fluid.ROOT, 'out', 'fluids'),

@@ -66,17 +66,19 @@ CEILING = 'ceiling'
 TINY_PVD = os.path.join(ROOT, 'Testing', 'Data', 'Fluids', 'tiny', 'particles.pvd')
 
 
-VARIANTS = {'remesh': 'Remeshing', 'topology': 'TopologyChange'}
+VARIANTS = {'remesh': ('Remeshing', True), 'topology': ('TopologyChange', True),
+            'fixed': ('TopologyChange', False)}
 
 
 def method_variant(name):
-    """(velocity method name, {tracker option: True}) of a name such as 'rigid+remesh+topology'
-    ('+remesh': Remeshing on, '+topology': TopologyChange on)."""
+    """(velocity method name, {tracker option: value}) of a name such as 'rigid+remesh+topology'
+    ('+remesh': Remeshing on, '+topology': TopologyChange on, '+fixed': TopologyChange off, the
+    mesh's topology fixed, whatever the default)."""
     base, *flags = name.split('+')
     for f in flags:
         if f not in VARIANTS:
             raise ValueError('unknown variant %r in %r (%s)' % (f, name, ', '.join(VARIANTS)))
-    return base, {VARIANTS[f]: True for f in flags}
+    return base, dict(VARIANTS[f] for f in flags)
 
 
 def method_id(name):
@@ -95,7 +97,7 @@ def method_title(name):
     from surfacetracking import vtkSurfaceTracker
     options = method_variant(name)[1]
     return vtkSurfaceTracker.GetVelocityMethodTitle(method_id(name)) + ''.join(
-        ' + ' + o for o in options)
+        (' + ' if on else ' - ') + o for o, on in options.items())
 
 
 def scene_info(pvd):
@@ -228,6 +230,12 @@ def make_field(source, info, bounds):
     elif bounds != 'auto':
         raise ValueError('bounds %r' % bounds)
     return field
+
+
+def tracked_ids(mesh):
+    """The mesh's TrackedPointId (None when the tracker does not change the mesh)."""
+    a = mesh.GetPointData().GetArray('TrackedPointId')
+    return None if a is None else numpy_of(a).astype(np.int64).copy()
 
 
 def triangles(mesh):
@@ -388,7 +396,7 @@ def run_one(run):
     edges = runner.unique_edges(tris)
     carried = numpy_of(mesh0.GetPointData().GetArray('Label')).astype(np.int64).copy()
     ceiling = sim['method'] == CEILING
-    changing = not ceiling and bool(method_variant(sim['method'])[1])
+    changing = False  # whether the tracker may change the mesh (Remeshing, TopologyChange on)
     polys = mesh0.GetPolys()
     initial_label_values = numpy_of(mesh0.GetPointData().GetArray('Label')).copy()
     if not ceiling:
@@ -396,12 +404,14 @@ def run_one(run):
         tracker.SetInputConnection(field.GetOutputPort())
         tracker.SetSurfaceData(mesh0)
         tracker.SetVelocityMethod(method_id(sim['method']))
-        for option in method_variant(sim['method'])[1]:
-            getattr(tracker, 'Set' + option)(True)
+        for option, value in method_variant(sim['method'])[1].items():
+            getattr(tracker, 'Set' + option)(value)
+        changing = bool(tracker.GetRemeshing() or tracker.GetTopologyChange())
         tracker.UpdateTimeStep(times[0])
         out = tracker.GetOutput()
         pts = numpy_of(out.GetPoints().GetData()).astype(np.float64).copy()
-        if method_variant(sim['method'])[1]:  # remeshed: the tracker's own triangles and labels
+        ids = tracked_ids(out)
+        if changing:  # the tracker's own triangles and labels (remeshed at the start)
             tris = triangles(out)
             edges = runner.unique_edges(tris)
             carried = numpy_of(out.GetPointData().GetArray('Label')).astype(np.int64).copy()
@@ -454,7 +464,13 @@ def run_one(run):
                 polys = out.GetPolys()
         step_ms.append(1000.0 * (time.perf_counter() - t0))
         fastest = np.linalg.norm(p_next.x - p_prev.x, axis=1).max()
-        moved = np.linalg.norm(new - pts, axis=1).max() if len(new) == len(pts) else np.nan
+        if ceiling or not changing:
+            moved = np.linalg.norm(new - pts, axis=1).max()
+        else:  # the vertices of both frames (by TrackedPointId)
+            new_ids = tracked_ids(out)
+            _, a, b = np.intersect1d(ids, new_ids, assume_unique=True, return_indices=True)
+            moved = np.linalg.norm(new[b] - pts[a], axis=1).max() if len(a) else np.nan
+            ids = new_ids
         series['step_ratio'][k] = float(moved / max(fastest, 1e-300))
         pts = new
         series['stopped'][k] = float(np.mean((status == 1) | (status == 2)))

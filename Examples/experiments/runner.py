@@ -91,6 +91,19 @@ def tcoords(pts):
     return pts[:, :2] * TCOORD_SCALE + 0.5
 
 
+def mesh_changed(mesh):
+    """Whether the tracker changed the mesh since the start: a split, collapse, flip or topology
+    event in the per-frame counts of its field data (as Examples/common/Tracking.cxx)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    fd = mesh.GetFieldData()
+    for name in ('RemeshSplits', 'RemeshCollapses', 'RemeshFlips', 'TopologyEvents',
+                 'TopologyFallbacks'):
+        counts = fd.GetArray(name)
+        if counts is not None and np.any(vtk_to_numpy(counts) != 0):
+            return True
+    return False
+
+
 def contour(image, iso=0.0):
     """The Flying Edges triangles of image at iso (no normals, gradients or scalars; a copy)."""
     from vtkmodules.vtkCommonDataModel import vtkPolyData
@@ -196,16 +209,16 @@ def run_one(run):
         os.makedirs(folder, exist_ok=True)
         entries.append(_write_frame(folder, 0, times[0], out, np.zeros(len(p0))))
     pts, err = p0, np.zeros(len(p0))
-    remeshed = tracker.GetRemeshing()
     for k in range(1, n):
         t0 = time.perf_counter()
         tracker.UpdateTimeStep(times[k])
         step_ms[k] = 1000.0 * (time.perf_counter() - t0)
         out = tracker.GetOutput()
         pts = vtk_to_numpy(out.GetPoints().GetData()).astype(np.float64)
-        if remeshed:
-            # The mesh changes: each vertex's material start is its position less Displacement
-            # (carried, interpolated on new vertices), and the triangles are the frame's own.
+        if mesh_changed(out):
+            # The mesh changed (remeshing, topology change): each vertex's material start is its
+            # position less Displacement (carried, interpolated on new vertices), and the
+            # triangles are the frame's own.
             start = pts - vtk_to_numpy(out.GetPointData().GetArray('Displacement'))
             init.SetData(numpy_to_vtk(np.ascontiguousarray(start), deep=1))
             tris = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).astype(np.int64)

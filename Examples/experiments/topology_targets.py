@@ -1,6 +1,7 @@
 """Issue 12's targets on the topology scenes (topology_scenes.py): two balls fusing and parting
 ('merge') and a dumbbell pinching in two ('pinch'), tracked with Remeshing and TopologyChange
-on; every frame measured against a fresh Flying Edges contour of the field:
+on (--no-remeshing: TopologyChange alone, the defaults); every frame measured against a fresh
+Flying Edges contour of the field:
 
 - coverage: the share of the contour's points within one cell of the mesh's triangles;
 - off: the share of the mesh's vertices farther than one cell from the contour;
@@ -8,7 +9,7 @@ on; every frame measured against a fresh Flying Edges contour of the field:
 - min-angle 1st percentile (degrees) and edge length p99 / p1;
 - labels: the share of vertices whose 'ball' label (the side of x = 0 at the start, an int
   array carried by the tracker) is the side they are on now;
-- cost: the filter's time per step with both options on against the same run with both off
+- cost: the filter's time per step with the options on against the same run with both off
   (wall clock, one thread: the load of the machine is printed with it).
 
 Renderings (--render PNG): the striped surface (an int array 'stripe', bands across x at the
@@ -44,7 +45,7 @@ def labelled(surface):
     return surface
 
 
-def track(name, grid, on, frames, measure=True, keep=()):
+def track(name, grid, on, frames, measure=True, keep=(), remeshing=True):
     """Per-frame rows (dicts) and the meshes at the frame indices in `keep`."""
     from surfacetracking import vtkSurfaceMeshMeasures, vtkSurfaceTracker
     scene = topology_scenes.make_scene(name, frames=frames)
@@ -55,7 +56,7 @@ def track(name, grid, on, frames, measure=True, keep=()):
     tr.SetInputConnection(src.GetOutputPort())
     tr.SetSurfaceData(surface)
     tr.SetStartTime(scene.t0)
-    tr.SetRemeshing(on)
+    tr.SetRemeshing(on and remeshing)
     tr.SetTopologyChange(on)
     rows, kept, seconds = [], {}, []
     for k, t in enumerate(scene.times()):
@@ -147,6 +148,8 @@ def main():
     p.add_argument('--frames', type=int, default=120, help='frames per unit time')
     p.add_argument('--scenes', default='merge,pinch')
     p.add_argument('--render', help='PNG of the striped surface fusing and parting (merge)')
+    p.add_argument('--no-remeshing', action='store_true',
+                   help='TopologyChange alone (the defaults), Remeshing off')
     a = p.parse_args()
     if a.render:
         import render
@@ -156,7 +159,8 @@ def main():
         n = topology_scenes.make_scene(name, frames=a.frames).GetNumberOfTimeSteps()
         keep = set(np.linspace(0, n - 1, 6).round().astype(int)) if a.render and name == 'merge' \
             else set()
-        rows, kept, on, counts = track(name, a.grid, True, a.frames, keep=keep)
+        rows, kept, on, counts = track(name, a.grid, True, a.frames, keep=keep,
+                                       remeshing=not a.no_remeshing)
         _, _, off, _ = track(name, a.grid, False, a.frames, measure=False)
         summary(name, rows, (on, off), counts)
         if kept:

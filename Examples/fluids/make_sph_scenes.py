@@ -18,8 +18,9 @@ kept only when the solver fails. A scene whose
 The solver runs in a child process of a virtual environment (`python3 -m venv
 --system-site-packages`, created on the first call, then `pip install pysplishsplash==2.19.0`),
 with `LD_PRELOAD=libGLdispatch.so.0` (the wheel's bundled GL libraries crash on import otherwise)
-and `nice`. Nothing else needs the solver: the tests use the committed tiny scene
-(Testing/Data/Fluids/tiny, made with `--scenes tiny --cache Testing/Data/Fluids`).
+and `nice`. Nothing else needs the solver: the tests use the committed tiny scenes
+(Testing/Data/Fluids/tiny and tinydrop, made with `--scenes tiny,tinydrop --cache
+Testing/Data/Fluids`).
 
 Units: metres, seconds; gravity -9.81 m/s^2 along -z. DFSPH with a fixed 1 ms time step, wall
 boundaries by volume maps (Bender et al. 2019), particle radius r = 1 cm (spacing 2 cm; the tiny
@@ -85,6 +86,14 @@ SCENES = {
         container=_box((0.0, 0.0, 0.0), (0.4, 0.16, 0.3)),
         fluid_boxes=[_box((0.0, 0.0, 0.0), (0.2, 0.16, 0.2))],
         viscosity=dict(method='standard', value=0.01), duration=1.0),
+    # The CI drop: a 5 cm drop falling into a 12 cm deep pool (topology change's test scene,
+    # committed under Testing/Data/Fluids).
+    'tinydrop': dict(
+        title='tiny drop falling into a pool (tests)',
+        container=_box((0.0, 0.0, 0.0), (0.24, 0.24, 0.3)),
+        fluid_boxes=[_box((0.0, 0.0, 0.0), (0.24, 0.24, 0.12))],
+        fluid_spheres=[dict(centre=[0.12, 0.12, 0.22], radius=0.05, velocity=[0.0, 0.0, -0.5])],
+        viscosity=dict(method='standard', value=0.01), duration=0.4),
 }
 DEFAULT_SCENES = ['dambreak', 'steps', 'drop']
 

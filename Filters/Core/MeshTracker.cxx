@@ -2,6 +2,7 @@
 
 #include "MeshQuality.h"
 #include "Projection.h"
+#include "RestLengths.h"
 #include "SurfaceRecovery.h"
 
 #include <algorithm>
@@ -630,6 +631,10 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   // or without remeshing elsewhere).
   // Not in a distributed run (ImportState): the mesh's changes are not distributed yet.
   const bool local = !this->Dist.Distributed();
+  // Band flow's fits, and with topology change alone its strained rest lengths, go over a
+  // change by the vertices' ids (RestLengths.h; remeshing resets the rest lengths as before).
+  const bool band = options.velocity.method == VelocityMethod::BandFlow;
+  const std::vector<std::int64_t> ids = band ? this->Attr.ids : std::vector<std::int64_t>();
   std::vector<char> active;
   bool changed = local && remeshing.topologyChange && this->Contour &&
     this->ChangeTopology(f1, parallelFor, active);
@@ -642,7 +647,16 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   if (changed)
   {
     this->MeshChanged = true;
+    const MeshRings old = std::move(this->Ring);
     this->DeriveConnectivity();
+    if (band && options.band.strainRestLengths && !remeshing.enabled)
+    {
+      CarryRestLengths(this->Ring, this->Attr.ids, this->X, old, ids);
+    }
+    if (band)
+    {
+      this->Motions = CarryByIds(this->Motions, ids, this->Attr.ids, AffineMotion());
+    }
   }
   clock.Lap(&StepTimings::remeshing);
 }

@@ -173,16 +173,30 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
     std::vector<Vec3> p;
     std::vector<Triangle> t;
     this->Contour(this->Field, this->Opt.iso, extent, p, t);
+    for (Vec3& x : p)
+    {
+      // Onto the grid: a contour point on a face may lie just beyond it (single precision), and
+      // a vertex outside the grid would stop there (OUTSIDE_GRID).
+      const Vec3 top = blocks.Origin +
+        blocks.Spacing.cwiseProduct(Vec3(blocks.Cells[0], blocks.Cells[1], blocks.Cells[2]));
+      x = x.cwiseMax(blocks.Origin).cwiseMin(top);
+    }
     std::vector<int> index(p.size(), -2); // -2 unknown, -1 outside, else the patch index
     const auto inside = [&](int v) {
       if (index[v] == -2)
       {
+        // Half a cell inside the group; beyond the grid's faces is not outside it (there the
+        // contour ends on the face, as the mesh does).
+        const auto within = [&](const Vec3& x) {
+          const long b = blocks.Block(x);
+          return b < 0 || label[b] == g;
+        };
         bool in = global || group(p[v]) == g;
-        for (int a = 0; a < 3 && in; ++a)
+        for (int a = 0; a < 3 && in && !global; ++a)
         {
           Vec3 e = Vec3::Zero();
           e[a] = 0.5 * h;
-          in = group(p[v] + e) == g && group(p[v] - e) == g;
+          in = within(p[v] + e) && within(p[v] - e);
         }
         index[v] = in ? -3 : -1;
       }
@@ -453,6 +467,14 @@ TopologyResult ChangeTopology(SurfaceMesh& mesh, const GridField& field,
     return result;
   }
   const Blocks blocks(field, options.blockSize);
+  for (const Vec3& x : mesh.points)
+  {
+    if (!x.allFinite() || blocks.Block(x) < 0)
+    {
+      result.badInput = true;
+      return result;
+    }
+  }
   std::vector<char> marked(blocks.Count(), 0);
   Detect(mesh, field, options, blocks, parallelFor, marked, result);
   if (std::find(marked.begin(), marked.end(), 1) == marked.end())

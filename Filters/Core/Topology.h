@@ -32,7 +32,9 @@
 //     fresh ids; the new vertices and the seam come back flagged `active` for the remesher.
 // When the loops do not match, the region grows by a block (twice at most); after that the
 // whole mesh is replaced by the whole contour with the same attribute transfer (the fallback,
-// counted).
+// counted). A mesh with a vertex outside the grid or not finite is bad input (the tracker warns
+// about both): it is left as it is. The surface cells on the grid's faces are not looked at (the
+// grid cuts the field's surface there, and a mesh partly outside ends there).
 #ifndef SurfaceTracking_Topology_h
 #define SurfaceTracking_Topology_h
 
@@ -77,6 +79,9 @@ struct TopologyResult
   /// #V of the new mesh: the contour's vertices and the seams' (to remesh), or empty when
   /// nothing changed.
   std::vector<char> active;
+  /// A vertex outside the grid or not finite: bad input (the field cannot tell where that part
+  /// of the mesh belongs), left as it is and not taken for a change of topology.
+  bool badInput = false;
   bool Changed() const { return this->regions > 0 || this->globalReplacements > 0; }
 };
 

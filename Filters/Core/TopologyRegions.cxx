@@ -84,9 +84,9 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
       for (int j = 0; j < nc[1]; ++j)
         for (int i = 0; i < nc[0]; ++i)
         {
-          if (occupied[cell(i, j, k)])
+          if (occupied[cell(i, j, k)] || blocks.BoundaryCell({ { i, j, k } }))
           {
-            continue;
+            continue; // (where the field's surface meets the grid's faces, the mesh may end)
           }
           int below = 0, above = 0;
           for (int corner = 0; corner < 8; ++corner)

@@ -46,6 +46,18 @@ struct Blocks
     }
     return true;
   }
+  // Whether the cell touches the grid's faces.
+  bool BoundaryCell(const std::array<int, 3>& c) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (c[a] <= 0 || c[a] >= this->Cells[a] - 1)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
   // The block holding x, or -1 outside the grid.
   long Block(const Vec3& x) const
   {
@@ -63,6 +75,8 @@ struct Blocks
 };
 
 /// Marks the blocks where the mesh and the field disagree (step 1), counting what it found.
+/// The surface cells on the grid's faces do not count as uncovered: the field's surface is cut
+/// there by the grid, and a mesh may end there.
 void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions& o,
   const Blocks& blocks, const ParallelFor& parallelFor, std::vector<char>& marked,
   TopologyResult& found);

@@ -160,12 +160,17 @@ class PluginXmlTest(unittest.TestCase):
 
 
 class AccuracyTest(unittest.TestCase):
-    """Mean error over all frames against the exact rigid motion of the scene."""
+    """Mean error over all frames against the exact rigid motion of the scene: the velocity
+    methods' accuracy, so with TopologyChange off whatever its default (the scenes' topology
+    does not change; at fairing 0 the per-vertex methods' crumpled meshes would be partly
+    replaced by the contour, which is another thing than their velocity;
+    TestSurfaceTrackerRemeshing tests that)."""
 
     def run_scene(self, scene, method, revolutions, fairing=10, grid=40, frames=48):
         p = ScenePipeline(scene, grid=grid, frames=frames, revolutions=revolutions)
         p.tracker.SetVelocityMethod(method)
         p.tracker.SetFairingIterations(fairing)
+        p.tracker.SetTopologyChange(False)
         errors, _ = p.errors_over_time(revolutions)
         return errors.mean() / p.spacing
 
@@ -195,6 +200,7 @@ class AccuracyTest(unittest.TestCase):
         p = ScenePipeline(scene, grid=40, frames=120, revolutions=revolutions)
         p.tracker.SetVelocityMethod(method)
         p.tracker.SetFairingIterations(0)
+        p.tracker.SetTopologyChange(False)  # the velocity's accuracy (see the class)
         errors, _ = p.errors_over_time(revolutions)
         return 100 * errors.mean()
 

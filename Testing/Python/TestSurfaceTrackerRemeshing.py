@@ -14,6 +14,8 @@ and the mesh following the field's topology.
   are back on their ball after the fuse and part.
 - The remeshed fluid (the tiny dam break) stays bounded, and with topology change its mesh has
   the area of the field's contour at every third frame.
+- A drop falling into a pool (the tiny SPH drop) with TopologyChange: the mesh has the field's
+  components at every frame and the labels are carried better than without topology change.
 """
 import os
 import sys
@@ -68,6 +70,7 @@ class Remeshing(unittest.TestCase):
     def test_off_by_default_keeps_the_mesh(self):
         pipe = ScenePipeline(grid=40, frames=60, revolutions=0.1)
         self.assertFalse(pipe.tracker.GetRemeshing())
+        self.assertFalse(pipe.tracker.GetTopologyChange())
         pipe.tracker.UpdateTimeStep(0.0)
         n = pipe.tracker.GetOutput().GetNumberOfPoints()
         pipe.tracker.UpdateTimeStep(0.1)
@@ -264,6 +267,55 @@ class Remeshing(unittest.TestCase):
             fresh = self.area(contour(field.GetOutput()))
             self.assertLess(abs(self.area(out) / fresh - 1.0), 0.1, f't = {t}')
             self.assertLessEqual(out.GetNumberOfPoints(), 1.5 * start, f't = {t}')
+
+    def test_drop_merges_into_the_pool(self):
+        """A drop falling into a pool (Testing/Data/Fluids/tinydrop, SPH, 11 frames; it
+        touches the pool at t = 0.12), tracked with TopologyChange on (else the defaults), the initial
+        contour labelled drop (1) or pool (0) from the particles: the mesh has the field's
+        components at every frame (2, then 1 once the drop is in), the area of its contour
+        within 5 % from the second step on, and it carries the labels better than with
+        TopologyChange off, whose mesh stays two interpenetrating surfaces. Measured: components
+        2, 2, 2, then 1; area 1.19 at the first step (the pool settles and its mesh folds within
+        the surface, which topology change does not look for; remeshing mends it: 0.99), then
+        within 2 %; labels 0.77 at the end against 0.66 off."""
+        import fluid
+        pvd = os.path.join(fluid.ROOT, 'Testing', 'Data', 'Fluids', 'tinydrop', 'particles.pvd')
+
+        def track(topology):
+            source = fluid.particle_series.ParticleSeries(pvd)
+            field = fluid.make_field(source, fluid.scene_info(pvd), 'container')
+            field.UpdateTimeStep(source.times[0])
+            x0 = vtk_to_numpy(source.frame(0).GetPoints().GetData()).astype(np.float64)
+            labels = (x0[:, 2] > 0.14).astype(np.int64)  # above the pool: the drop
+            tr = vtkSurfaceTracker()
+            tr.SetInputConnection(field.GetOutputPort())
+            tr.SetSurfaceData(fluid.labelled_mesh(field.GetOutput(),
+                                                  fluid.Particles(source.frame(0), labels, 2)))
+            tr.SetTopologyChange(topology)
+            rows = []
+            for k, t in enumerate(source.times):
+                tr.UpdateTimeStep(t)
+                out = tr.GetOutput()
+                fresh = contour(field.GetOutput())
+                x = vtk_to_numpy(out.GetPoints().GetData()).astype(np.float64)
+                carried = vtk_to_numpy(out.GetPointData().GetArray('Label'))
+                agreement = fluid.label_agreement(
+                    carried, fluid.Particles(source.frame(k), labels, 2), x)
+                rows.append((t, vtkSurfaceMeshMeasures.CountComponents(out),
+                             vtkSurfaceMeshMeasures.CountComponents(fresh),
+                             self.area(out) / self.area(fresh), agreement))
+            return rows
+
+        on, off = track(True), track(False)
+        self.assertEqual(on[0][2], 2, 'the drop above the pool')
+        self.assertEqual(on[-1][2], 1, 'the drop in the pool')
+        for k, (t, mine, field, area, _) in enumerate(on):
+            self.assertEqual(mine, field, f'components at t = {t}')
+            self.assertLess(abs(area - 1.0), 0.05 if k > 1 else 0.25, f'area at t = {t}')
+        self.assertEqual(off[-1][1], 2, 'without topology change: two surfaces')
+        self.assertGreaterEqual(on[-1][4], 0.72)
+        self.assertGreater(on[-1][4], off[-1][4] + 0.07, 'labels better than without')
+
 
 if __name__ == '__main__':
     unittest.main()

@@ -56,7 +56,9 @@ class ScenePipeline:
         return vtk_to_numpy(moved.GetData())
 
     def errors_over_time(self, t_end):
-        """Mean vertex error (length units) at each frame up to t_end, and the final points."""
+        """Mean vertex error (length units) at each frame up to t_end, and the final points.
+        Once the tracker changed the mesh (remeshing, topology change), each vertex's material
+        start is its position less Displacement."""
         self.tracker.UpdateTimeStep(0.0)
         self.initial = None
         self.track(0.0)
@@ -66,8 +68,24 @@ class ScenePipeline:
             if t > t_end + 1e-12:
                 break
             pts = self.track(t)
-            errors.append(np.linalg.norm(pts - self.exact(t), axis=1).mean())
+            out = self.tracker.GetOutput()
+            start = None
+            if mesh_changed(out):
+                start = pts - vtk_to_numpy(out.GetPointData().GetArray('Displacement'))
+            errors.append(np.linalg.norm(pts - self.exact(t, start), axis=1).mean())
         return np.array(errors), pts
+
+
+def mesh_changed(mesh):
+    """Whether the tracker changed the mesh since the start: a split, collapse, flip or topology
+    event in the per-frame counts of its field data (as Examples/common/Tracking.cxx)."""
+    fd = mesh.GetFieldData()
+    for name in ('RemeshSplits', 'RemeshCollapses', 'RemeshFlips', 'TopologyEvents',
+                 'TopologyFallbacks'):
+        counts = fd.GetArray(name)
+        if counts is not None and np.any(vtk_to_numpy(counts) != 0):
+            return True
+    return False
 
 
 class FunctionImageSource(VTKPythonAlgorithmBase):
