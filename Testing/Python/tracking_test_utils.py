@@ -1,5 +1,8 @@
 """Shared helpers for the Python tests: paper-scene pipelines, a temporal image source driven by
 a Python function, error capture, and errors against the exact rigid motion."""
+import os
+import sys
+
 import numpy as np
 from vtkmodules.vtkCommonCore import vtkCommand, vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkImageData
@@ -10,6 +13,10 @@ from vtkmodules.util.vtkAlgorithm import VTKPythonAlgorithmBase
 from vtkmodules.util.vtkConstants import VTK_STRING
 
 from surfacetracking import vtkMetaballField, vtkPaperSceneSource, vtkSurfaceTracker
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..',
+                                'Examples', 'experiments'))
+from runner import mesh_changed  # noqa: E402
 
 
 class ScenePipeline:
@@ -75,17 +82,6 @@ class ScenePipeline:
             errors.append(np.linalg.norm(pts - self.exact(t, start), axis=1).mean())
         return np.array(errors), pts
 
-
-def mesh_changed(mesh):
-    """Whether the tracker changed the mesh since the start: a split, collapse, flip or topology
-    event in the per-frame counts of its field data (as Examples/common/Tracking.cxx)."""
-    fd = mesh.GetFieldData()
-    for name in ('RemeshSplits', 'RemeshCollapses', 'RemeshFlips', 'TopologyEvents',
-                 'TopologyFallbacks'):
-        counts = fd.GetArray(name)
-        if counts is not None and np.any(vtk_to_numpy(counts) != 0):
-            return True
-    return False
 
 
 class FunctionImageSource(VTKPythonAlgorithmBase):
