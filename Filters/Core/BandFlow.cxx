@@ -385,6 +385,5 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
       motions[i].valid = res.valid;
     }
   });
-  distribution.Sync({ Entries(motions) }); // the ghosts' motions (the strain of their edges)
 }
 }

@@ -70,10 +70,10 @@ struct BandResult
 /// no band of the surface: it takes its neighbourhood's motion and gives none).
 /// Distributed (Partition.h, docs/PARALLEL.md): the owned samples are fitted and the owned
 /// vertices given their means, from the ghosts' positions synced by the caller; the ghost
-/// samples' bands and rows are synced here before each iteration's fits, their fits after the
-/// last, and the ghosts' motions at the end (the bitwise serial result: every sum has the serial
-/// terms in the serial order). Not with the coarse pass (options.coarseSigma > 0): it smooths
-/// whole frames, which a window of the grid does not hold.
+/// samples' bands and rows are synced here before each iteration's fits, and their fits after the
+/// last (the bitwise serial result: every sum has the serial terms in the serial order); the
+/// ghosts' motions are not (the caller syncs them where it reads them). Not with the coarse pass
+/// (options.coarseSigma > 0): it smooths whole frames, which a window of the grid does not hold.
 void BandDisplacements(const GridField& f0, const GridField& f1, const std::vector<Vec3>& X,
   const Neighbourhoods& neighbourhoods, const BandFlowOptions& options,
   std::vector<AffineMotion>& motions, std::vector<BandResult>& results,

@@ -485,17 +485,6 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
     }
     BandDisplacements(f0, f1, this->X, this->Near, options.band, this->Motions, band, usable,
       parallelFor, this->Dist);
-    if (options.band.strainRestLengths)
-    {
-      std::vector<Mat3> linear(n);
-      std::vector<char> valid(n);
-      for (size_t i = 0; i < n; ++i)
-      {
-        linear[i] = this->Motions[i].B;
-        valid[i] = this->Motions[i].valid && !offSurface[i];
-      }
-      StrainRestLengths(this->Ring, this->X, linear, valid);
-    }
     clock.Lap(&StepTimings::solve);
     r0.assign(n, VelocityResult());
     rh.assign(n, VelocityResult());
@@ -619,8 +608,29 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
       this->Stat[i] = VertexStatus::Undetermined;
     }
   }
-  this->Dist.Sync(Arrays(this->X)); // the fairing reads the ghosts' positions
+  // The fairing reads the ghosts' positions; band flow's strain of the rest lengths (over the
+  // step, from the points before it) their motions.
+  const bool strain =
+    options.velocity.method == VelocityMethod::BandFlow && options.band.strainRestLengths;
+  std::vector<VertexArray> ghosts{ Entries(this->X) };
+  if (strain)
+  {
+    ghosts.push_back(Entries(this->Motions));
+  }
+  this->Dist.Sync(ghosts);
   clock.Lap(&StepTimings::projection);
+  if (strain)
+  {
+    std::vector<Mat3> linear(n);
+    std::vector<char> valid(n);
+    for (size_t i = 0; i < n; ++i)
+    {
+      linear[i] = this->Motions[i].B;
+      valid[i] = this->Motions[i].valid && !offSurface[i];
+    }
+    StrainRestLengths(this->Ring, x0, linear, valid);
+    clock.Lap(&StepTimings::solve);
+  }
 
   this->Fair(f1, x0, parallelFor);
   clock.Lap(&StepTimings::fairing);
