@@ -211,6 +211,10 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
         Jet jet;
         for (std::size_t q = begin; q < end; ++q)
         {
+          if (!computed(q))
+          {
+            continue; // a ghost sample's rows come from its owner
+          }
           const int slot = bandOf[samples[q]];
           const Band& band = bands[slot];
           const Vec3& xs = X[samples[q]];

@@ -3,8 +3,9 @@ global controller is ParaView's vtkMPIController): on each rank a vtkSurfaceTrac
 PVD reader class asks for its piece (UpdateTimeStep(t, rank, N, 0)); the pieces are sent to rank 0
 through the controller, which compares their union with a serial run of its own (piece 0 of 1):
 the same number of points, every point within 1e-9, every point array equal, with band flow (the
-default) and rigid completion; every rank checks that it tracked distributed (not gathered), and
-that with topology change or remeshing the rotation gathers onto piece 0 instead.
+default) and rigid completion, without a warning or an error; every rank checks that it tracked
+distributed (not gathered), and that with topology change or remeshing the rotation gathers onto
+piece 0 instead.
 
 Usage: mpirun -np N pvbatch --symmetric TestParallelController.py SCENE [SCENE ...]"""
 import os
@@ -19,6 +20,8 @@ from vtkmodules.vtkFiltersCore import vtkAppendPolyData
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
 import parallel_utils as pu
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'Python'))
+from tracking_test_utils import Messages  # noqa: E402
 from surfacetracking import vtkSurfaceTracker
 
 controller = vtkMultiProcessController.GetGlobalController()
@@ -45,9 +48,15 @@ for name in sys.argv[1:]:
         tracker.SetInputConnection(field.GetOutputPort())
         if method != vtkSurfaceTracker.BAND_FLOW:
             tracker.SetVelocityMethod(method)  # else the default
+        messages = Messages(tracker)
         tracker.UpdateTimeStep(times[-1], rank, ranks, 0)
         if not tracker.GetDistributed():
             failures.append('%s, %s: rank %d did not track distributed' % (name, method_name, rank))
+        # No field evaluation outside the ghost levels, no vertex stranded (the warning of a run
+        # that may differ from serial), no error.
+        if messages.warnings or messages.errors:
+            failures.append('%s, %s: rank %d said %s' % (name, method_name, rank,
+                                                        messages.warnings + messages.errors))
         pieces[method_name] = vtkPolyData()
         pieces[method_name].DeepCopy(tracker.GetOutput())
         sent[method_name] = tracker.GetSentBytes()
