@@ -641,10 +641,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   // or without remeshing elsewhere).
   // Not in a distributed run (ImportState): the mesh's changes are not distributed yet.
   const bool local = !this->Dist.Distributed();
-  // Band flow's fits, and with topology change alone its strained rest lengths, go over a
-  // change by the vertices' ids (RestLengths.h; remeshing resets the rest lengths as before).
-  const bool band = options.velocity.method == VelocityMethod::BandFlow;
-  const std::vector<std::int64_t> ids = band ? this->Attr.ids : std::vector<std::int64_t>();
+  const std::vector<std::int64_t> ids = this->Attr.ids; // band flow's state goes by them
   std::vector<char> active;
   bool changed = local && remeshing.topologyChange && this->Contour &&
     this->ChangeTopology(f1, parallelFor, active);
@@ -659,14 +656,7 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
     this->MeshChanged = true;
     const MeshRings old = std::move(this->Ring);
     this->DeriveConnectivity();
-    if (band && options.band.strainRestLengths && !remeshing.enabled)
-    {
-      CarryRestLengths(this->Ring, this->Attr.ids, this->X, old, ids);
-    }
-    if (band)
-    {
-      this->Motions = CarryByIds(this->Motions, ids, this->Attr.ids, AffineMotion());
-    }
+    CarryBandState(options, old, ids, this->Attr.ids, this->X, this->Ring, this->Motions);
   }
   clock.Lap(&StepTimings::remeshing);
 }

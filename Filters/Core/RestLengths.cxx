@@ -32,4 +32,19 @@ void CarryRestLengths(MeshRings& rings, const std::vector<std::int64_t>& ids,
     }
   }
 }
+
+void CarryBandState(const TrackerOptions& options, const MeshRings& old,
+  const std::vector<std::int64_t>& oldIds, const std::vector<std::int64_t>& ids,
+  const std::vector<Vec3>& points, MeshRings& rings, std::vector<AffineMotion>& motions)
+{
+  if (options.velocity.method != VelocityMethod::BandFlow)
+  {
+    return;
+  }
+  if (options.band.strainRestLengths && !options.remeshing.enabled)
+  {
+    CarryRestLengths(rings, ids, points, old, oldIds);
+  }
+  motions = CarryByIds(motions, oldIds, ids, AffineMotion());
+}
 }

@@ -16,7 +16,9 @@
 #ifndef SurfaceTracking_RestLengths_h
 #define SurfaceTracking_RestLengths_h
 
+#include "BandFlow.h"
 #include "Fairing.h"
+#include "TrackerOptions.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -30,6 +32,13 @@ namespace surftrack
 /// `points`) elsewhere.
 void CarryRestLengths(MeshRings& rings, const std::vector<std::int64_t>& ids,
   const std::vector<Vec3>& points, const MeshRings& old, const std::vector<std::int64_t>& oldIds);
+
+/// With band flow, its state over a change of the mesh (from the mesh with rings `old` and ids
+/// `oldIds` to the one with `rings`, `ids` and `points`): the fits (`motions`, the next step's
+/// first guess) always, the strained rest lengths with topology change alone (see above).
+void CarryBandState(const TrackerOptions& options, const MeshRings& old,
+  const std::vector<std::int64_t>& oldIds, const std::vector<std::int64_t>& ids,
+  const std::vector<Vec3>& points, MeshRings& rings, std::vector<AffineMotion>& motions);
 
 /// Per-vertex values (band flow's fits, the next step's first guess) over a change of the mesh:
 /// each vertex with an id of `oldIds` keeps its value, a new one takes `fresh`.
