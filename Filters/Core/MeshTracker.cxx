@@ -300,36 +300,6 @@ void MeshTracker::Start(const GridField& field, std::vector<Vec3> points,
   this->DeriveConnectivity();
 }
 
-void MeshTracker::DeriveConnectivity()
-{
-  this->Ring = BuildRings(this->X, this->Tris);
-  if (this->Rest.size() == this->X.size())
-  {
-    // Where the rest positions are far from the current lengths (a contour patch of a topology
-    // change, whose closest old points may lie on either side of a fuse), the current length.
-    for (size_t i = 0; i + 1 < this->Ring.offsets.size(); ++i)
-    {
-      for (int k = this->Ring.offsets[i]; k < this->Ring.offsets[i + 1]; ++k)
-      {
-        const double rest = (this->Rest[i] - this->Rest[this->Ring.neighbours[k]]).norm();
-        double& length = this->Ring.restLengths[k];
-        length = rest >= 0.5 * length && rest <= 2.0 * length ? rest : length;
-      }
-    }
-  }
-  this->Near = Neighbourhoods();
-  if (this->Opt.velocity.method == VelocityMethod::RigidCompletion ||
-    this->Opt.velocity.method == VelocityMethod::BandFlow)
-  {
-    double radius = this->Opt.rigid.neighbourhoodRadius * this->Length;
-    if (this->Opt.velocity.method == VelocityMethod::BandFlow && this->Opt.band.maxRadius > 0.0)
-    {
-      radius = std::min(radius, this->Opt.band.maxRadius * this->Cell);
-    }
-    this->Near = MaterialNeighbourhoods(this->X, radius, this->Search);
-  }
-}
-
 void MeshTracker::Jets(const GridField& f0, const GridField& f1, double dt, double a,
   const std::vector<Vec3>& P, const ParallelFor& parallelFor, std::vector<FieldSample>& samples,
   std::vector<char>& sampled)
