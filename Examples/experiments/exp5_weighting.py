@@ -52,7 +52,7 @@ def _runs(args):
                     cfg['name'], 'curvature', cfg=cfg,
                     params=dict(TotalVelocityWeight=w, CurvatureWeight=1.0, LevelSetWeight=1.0,
                                 FairingIterations=fair))))
-            for m in ('total', 'rigid'):
+            for m in ('total', 'rigid', 'band'):
                 out.append((cfg['name'], fair, m, runner.make_run(
                     cfg['name'], m, cfg=cfg, params=dict(FairingIterations=fair))))
     return out
@@ -67,7 +67,7 @@ def report(args, results):
     fairs = _fairings(args)
     res = {(scene, fair, w): runner.get(results, run) for scene, fair, w, run in _runs(args)}
     rows, table = [], []
-    keys = ws + ['total', 'rigid']
+    keys = ws + ['total', 'rigid', 'band']
     for w in keys:
         row, cells = [w], []
         for fair in fairs:
@@ -108,7 +108,7 @@ def report(args, results):
             if not main:
                 st['markerfacecolor'] = 'none'
             ax.plot(xs, [runner.summary(res[(scene, fair, w)])['mean'] for w in ws], **st)
-            for m in ('total', 'rigid'):
+            for m in ('total', 'rigid', 'band'):
                 ax.axhline(runner.summary(res[(scene, fair, m)])['mean'], color=plots.COLOR[m],
                            ls='--' if main else ':', lw=1,
                            label='%s, fairing %d' % (scenes.METHOD_LABEL[m], fair))

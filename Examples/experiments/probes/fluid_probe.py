@@ -1,0 +1,100 @@
+"""Probe (not part of run_all): one fluid scene tracked with the defaults (or tracker properties
+given with --set), every frame's largest step over the fastest particle's, decomposed into the
+velocity method's displacement (|Velocity| dt) and fairing's (FairingDisplacement), and the
+labels / velocity error of experiment 9 (fluid.py's measures) every 5 frames. Ends with a summary
+line: the mean of the labels over those frames (less sensitive to one frame than a checkpoint),
+the largest step ratio, and labels / velocity error at 0.2, 0.6, 1.0, 1.4 and 2.0 s.
+RESULTS.md section 9's research logs, e.g.
+
+    PYTHONPATH=build/lib/python3.11/site-packages:Examples/fluids \\
+        /usr/bin/python3 Examples/experiments/probes/fluid_probe.py --scene dambreak --until 2.0
+    ... --scene tiny --set FairingIterations=3 --quiet
+
+Scenes: 'tiny' (Testing/Data/Fluids/tiny) or a cached scene in out/fluids (container bounds).
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
+sys.path.insert(0, os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, 'Examples', 'fluids'))
+import fluid  # noqa: E402
+import particle_series  # noqa: E402
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument('--scene', default='tiny')
+    ap.add_argument('--until', type=float, default=None, help='last time tracked (s)')
+    ap.add_argument('--set', action='append', default=[], metavar='PROPERTY=VALUE',
+                    help='a vtkSurfaceTracker property (Python literal), e.g. FairingIterations=3')
+    ap.add_argument('--quiet', action='store_true', help='the summary line only')
+    a = ap.parse_args()
+    from vtkmodules.vtkCommonCore import vtkSMPTools
+    from surfacetracking import vtkSurfaceTracker
+    vtkSMPTools.SetBackend('Sequential')
+    pvd = fluid.TINY_PVD if a.scene == 'tiny' else os.path.join(
+        ROOT, 'out', 'fluids', a.scene, 'particles.pvd')
+    info = fluid.scene_info(pvd)
+    source = particle_series.ParticleSeries(pvd)
+    times = np.array(source.times)
+    if a.until is not None:
+        times = times[times <= a.until + 1e-9]
+    field = fluid.make_field(source, info, 'container')
+    field.UpdateTimeStep(times[0])
+    support = fluid.KERNEL_RADIUS * info['particle_radius']
+    x0 = fluid.numpy_of(source.frame(0).GetPoints().GetData()).astype(np.float64)
+    labels = fluid.labels_of(x0, fluid.LABEL_BANDS.get(a.scene, fluid.LABEL_BAND))
+    n_labels = int(labels.max() - labels.min() + 1)
+
+    def particles(k):
+        return fluid.Particles(source.frame(k), labels, n_labels)
+
+    prev = particles(0)
+    tracker = vtkSurfaceTracker()
+    tracker.SetInputConnection(field.GetOutputPort())
+    tracker.SetSurfaceData(fluid.labelled_mesh(field.GetOutput(), prev))
+    for s in a.set:
+        name, value = s.split('=', 1)
+        getattr(tracker, 'Set' + name)(eval(value))
+    tracker.UpdateTimeStep(times[0])
+    pts = fluid.numpy_of(tracker.GetOutput().GetPoints().GetData()).astype(np.float64).copy()
+    ratios, measured, summary = [], [], []
+    for k in range(1, len(times)):
+        dt = times[k] - times[k - 1]
+        nxt = particles(k)
+        tracker.UpdateTimeStep(times[k])
+        out = tracker.GetOutput()
+        new = fluid.numpy_of(out.GetPoints().GetData()).astype(np.float64).copy()
+        vel = fluid.numpy_of(out.GetPointData().GetArray('Velocity')).astype(np.float64)
+        fair = fluid.numpy_of(out.GetPointData().GetArray('FairingDisplacement'))
+        fastest = np.linalg.norm(nxt.x - prev.x, axis=1).max()
+        moved = np.linalg.norm(new - pts, axis=1)
+        i = int(np.argmax(moved))
+        ratios.append(moved[i] / fastest)
+        lab = err = float('nan')
+        if k % 5 == 0:
+            carried = fluid.numpy_of(out.GetPointData().GetArray('Label')).astype(np.int64)
+            lab = fluid.label_agreement(carried, nxt, new)
+            v_ref, valid = nxt.shepard_velocity(new, support)
+            err = fluid.velocity_error(vel, v_ref, valid)
+            measured.append(lab)
+            if any(abs(times[k] - c) < 1e-6 for c in (0.2, 0.6, 1.0, 1.4, 2.0)):
+                summary.append('%.1f:%.1f/%.2f' % (times[k], 100 * lab, err))
+        if not a.quiet:
+            print('%2d t=%.2f step/fastest %.2f  step %.4f (velocity %.4f, fairing %.4f) at %s, '
+                  'fastest particle %.4f  labels %.3f velocity error %.2f  steps over 1.5: %d' % (
+                      k, times[k], ratios[-1], moved[i], np.linalg.norm(vel[i]) * dt, fair[i],
+                      np.round(pts[i], 3), fastest, lab, err, int((moved > 1.5 * fastest).sum())),
+                  flush=True)
+        pts, prev = new, nxt
+    print('SUMMARY mean labels %.1f max ratio %.2f (frame %d) labels/velerr %s' % (
+        100 * np.mean(measured), max(ratios), 1 + int(np.argmax(ratios)), ' '.join(summary)))
+
+
+if __name__ == '__main__':
+    main()
