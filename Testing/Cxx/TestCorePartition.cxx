@@ -2,10 +2,10 @@
 // N processes simulated by N threads exchanging messages in memory, each with only its window of
 // the grid (its box of cells plus the ghost layers). Two metaball blobs translate across the
 // boxes' boundaries while turning, so vertices migrate between processes every few steps. For
-// each method and decomposition (slabs across x for 2 and 3 processes; one slab and two blocks,
-// cut across x then y, for 3) the union of the owned vertices must be the serial mesh: every
-// position and array bitwise equal, every triangle output once, the exact distributed median
-// equal to nth_element's.
+// each method (band flow, rigid completion, curvature invariance) and decomposition (slabs across x
+// for 2 and 3 processes; one slab and two blocks, cut across x then y, for 3) the union of the
+// owned vertices must be the serial mesh: every position and array bitwise equal, every triangle
+// output once, the exact distributed median equal to nth_element's.
 #include "CoreTestUtilities.h"
 
 #include "MeshTracker.h"
@@ -472,8 +472,12 @@ int main()
     { "a slab and two blocks (x, then y)",
       { { 0, 16, 0, cy, 0, cz }, { 16, cx, 0, 12, 0, cz }, { 16, cx, 12, cy, 0, cz } } },
   };
-  for (VelocityMethod method :
-    { VelocityMethod::RigidCompletion, VelocityMethod::CurvatureInvariance })
+  const std::vector<std::pair<VelocityMethod, const char*>> methods = {
+    { VelocityMethod::BandFlow, "band flow" },
+    { VelocityMethod::RigidCompletion, "rigid completion" },
+    { VelocityMethod::CurvatureInvariance, "curvature invariance" },
+  };
+  for (const auto& [method, methodName] : methods)
   {
     TrackerOptions options;
     options.velocity.method = method;
@@ -481,9 +485,7 @@ int main()
     for (const auto& [name, boxes] : decompositions)
     {
       char label[160];
-      std::snprintf(label, sizeof label, "%s, %s",
-        method == VelocityMethod::RigidCompletion ? "rigid completion" : "curvature invariance",
-        name);
+      std::snprintf(label, sizeof label, "%s, %s", methodName, name);
       Compare(label, serial, Distributed(boxes, points, tris, options, frames));
     }
   }
