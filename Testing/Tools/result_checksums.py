@@ -67,8 +67,10 @@ def track(exe, out, scene, methods, grid, frames_per_revolution, steps, extra):
            "--frames-per-revolution", str(frames_per_revolution),
            "--revolutions", repr(steps / frames_per_revolution), "--quiet", "-o", out] + extra
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    for method in methods.split(","):
-        folder = os.path.join(out, method)
+    names = methods.split(",")
+    for method in names:
+        # surftrack writes one method's frames into the folder itself, several into subfolders
+        folder = os.path.join(out, method) if len(names) > 1 else out
         frames = sorted(f for f in os.listdir(folder) if f.endswith(".vtp"))
         yield method, [os.path.join(folder, f) for f in (frames[0], frames[len(frames) // 2],
                                                           frames[-1])]
