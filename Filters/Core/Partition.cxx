@@ -224,16 +224,20 @@ void PartitionedMesh::Remap(TrackerState& state, const std::vector<GlobalId>& ne
   this->Input = std::move(newInput);
 }
 
-void PartitionedMesh::LocalConnectivity(TrackerState& state, const Previous* previous) const
+void PartitionedMesh::LocalConnectivity(TrackerState& state, const Previous* previous)
 {
+  // Written into the spare buffers (the lists before the last rebuild: their memory reused),
+  // which then keep the state's old lists.
   const size_t n = this->Gid.size();
-  MeshRings& ring = state.Ring;
-  ring = MeshRings();
+  MeshRings ring = std::move(this->SpareRing);
   ring.offsets.assign(n + 1, 0);
-  Neighbourhoods& near = state.Near;
-  near = Neighbourhoods();
+  ring.neighbours.clear();
+  ring.restLengths.clear();
+  Neighbourhoods near = std::move(this->SpareNear);
   near.radius = this->Topo.radius;
   near.offsets.assign(n + 1, 0);
+  near.samples.clear();
+  near.weights.clear();
   const Connectivity& t = this->Topo;
   ring.neighbours.reserve(t.ringIds.size());
   ring.restLengths.reserve(t.ringIds.size());
@@ -293,6 +297,10 @@ void PartitionedMesh::LocalConnectivity(TrackerState& state, const Previous* pre
     ring.offsets[i + 1] = static_cast<int>(ring.neighbours.size());
     near.offsets[i + 1] = static_cast<int>(near.samples.size());
   }
+  this->SpareRing = std::move(state.Ring);
+  this->SpareNear = std::move(state.Near);
+  state.Ring = std::move(ring);
+  state.Near = std::move(near);
 }
 
 void PartitionedMesh::StoreRestLengths(const MeshRings& ring)

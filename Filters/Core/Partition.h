@@ -235,7 +235,7 @@ private:
     std::vector<int> index; // per owned vertex (in order): its old local index, or -1
   };
   bool Rebuild(TrackerState& state, const std::vector<GlobalId>& extra, const Previous* previous);
-  void LocalConnectivity(TrackerState& state, const Previous* previous) const;
+  void LocalConnectivity(TrackerState& state, const Previous* previous);
   // Rebuilds Local()'s table after Gid changed.
   void IndexIds();
   // The ids the owned vertices read (rings, neighbourhoods, triangles, extra) that are not
@@ -257,6 +257,11 @@ private:
   std::vector<Vec3> Input;
   std::vector<GlobalTriangle> Tris;
   Connectivity Topo;
+  // Buffers kept for reuse: the global lists before the last migration, the local lists before
+  // the last rebuild of the ghosts (their contents are stale).
+  Connectivity SpareTopo;
+  MeshRings SpareRing;
+  Neighbourhoods SpareNear;
   // For each neighbour (same order): the local indices of the owned vertices it needs, and of
   // the ghosts it sends, in the order of the messages.
   std::vector<std::vector<int>> SendTo, ReceiveFrom;

@@ -197,7 +197,17 @@ long long PartitionedMesh::Migrate(TrackerState& state)
   // The owned-only local set: the vertices that stay and those that arrive, merged in id order;
   // then the ghosts again.
   TrackerState next;
-  Connectivity topo;
+  // The new lists are written into the buffers of the last migration's old ones (their memory
+  // reused: fresh blocks of this size cost more in page faults than the copy).
+  Connectivity topo = std::move(this->SpareTopo);
+  topo.ringOffsets.assign(1, 0);
+  topo.nearOffsets.assign(1, 0);
+  for (auto* v : { &topo.ringIds, &topo.nearIds })
+  {
+    v->clear();
+  }
+  topo.restLengths.clear();
+  topo.nearWeights.clear();
   topo.radius = this->Topo.radius;
   std::vector<GlobalId> ids;
   std::vector<Vec3> input;
@@ -218,9 +228,7 @@ long long PartitionedMesh::Migrate(TrackerState& state)
   topo.nearIds.reserve(this->Topo.nearIds.size());
   topo.nearWeights.reserve(this->Topo.nearIds.size());
   auto append = [&](GlobalId id, const Vec3& x, const Vec3& in, const Vec3& v, double res,
-                  double det, double fair, VertexStatus stat, const AffineMotion& motion,
-                  const GlobalId* ring, const double* rest, size_t rings, const GlobalId* near,
-                  const double* weights, size_t nears) {
+                  double det, double fair, VertexStatus stat, const AffineMotion& motion) {
     ids.push_back(id);
     if (motions)
     {
@@ -233,21 +241,47 @@ long long PartitionedMesh::Migrate(TrackerState& state)
     next.Det.push_back(det);
     next.FairDisp.push_back(fair);
     next.Stat.push_back(stat);
-    topo.ringIds.insert(topo.ringIds.end(), ring, ring + rings);
-    topo.restLengths.insert(topo.restLengths.end(), rest, rest + rings);
-    topo.ringOffsets.push_back(static_cast<int>(topo.ringIds.size()));
-    topo.nearIds.insert(topo.nearIds.end(), near, near + nears);
-    topo.nearWeights.insert(topo.nearWeights.end(), weights, weights + nears);
-    topo.nearOffsets.push_back(static_cast<int>(topo.nearIds.size()));
+  };
+  // The staying vertices' lists are copied a run at a time: owned vertices [runBegin, runEnd)
+  // (in the old owned order) that all stay, with no arrival between them, hold one contiguous
+  // stretch of each old list.
+  const Connectivity& t = this->Topo;
+  int runBegin = 0, runEnd = 0;
+  auto flush = [&]() {
+    if (runBegin == runEnd)
+    {
+      return;
+    }
+    const int r0 = t.ringOffsets[runBegin], r1 = t.ringOffsets[runEnd];
+    const int q0 = t.nearOffsets[runBegin], q1 = t.nearOffsets[runEnd];
+    const int ringShift = static_cast<int>(topo.ringIds.size()) - r0;
+    const int nearShift = static_cast<int>(topo.nearIds.size()) - q0;
+    topo.ringIds.insert(topo.ringIds.end(), t.ringIds.begin() + r0, t.ringIds.begin() + r1);
+    topo.restLengths.insert(
+      topo.restLengths.end(), t.restLengths.begin() + r0, t.restLengths.begin() + r1);
+    topo.nearIds.insert(topo.nearIds.end(), t.nearIds.begin() + q0, t.nearIds.begin() + q1);
+    topo.nearWeights.insert(
+      topo.nearWeights.end(), t.nearWeights.begin() + q0, t.nearWeights.begin() + q1);
+    for (int o = runBegin + 1; o <= runEnd; ++o)
+    {
+      topo.ringOffsets.push_back(t.ringOffsets[o] + ringShift);
+      topo.nearOffsets.push_back(t.nearOffsets[o] + nearShift);
+    }
+    runBegin = runEnd;
   };
   Previous previous;
   previous.index.reserve(count);
   auto arrive = [&](const Migrant& m) {
+    flush();
     previous.index.push_back(-1);
-    append(m.id, m.x, m.input, m.v, m.res, m.det, m.fair, m.stat, m.motion, m.ring.data(),
-      m.rest.data(), m.ring.size(), m.near.data(), m.weights.data(), m.near.size());
+    append(m.id, m.x, m.input, m.v, m.res, m.det, m.fair, m.stat, m.motion);
+    topo.ringIds.insert(topo.ringIds.end(), m.ring.begin(), m.ring.end());
+    topo.restLengths.insert(topo.restLengths.end(), m.rest.begin(), m.rest.end());
+    topo.ringOffsets.push_back(static_cast<int>(topo.ringIds.size()));
+    topo.nearIds.insert(topo.nearIds.end(), m.near.begin(), m.near.end());
+    topo.nearWeights.insert(topo.nearWeights.end(), m.weights.begin(), m.weights.end());
+    topo.nearOffsets.push_back(static_cast<int>(topo.nearIds.size()));
   };
-  const Connectivity& t = this->Topo;
   auto next_arrival = arrived.begin();
   for (size_t i = 0; i < this->Gid.size(); ++i)
   {
@@ -259,18 +293,22 @@ long long PartitionedMesh::Migrate(TrackerState& state)
     {
       arrive(*next_arrival);
     }
-    const int o = ownedIndex[i], r = t.ringOffsets[o], q = t.nearOffsets[o];
+    const int o = ownedIndex[i];
+    if (o != runEnd)
+    {
+      flush();
+      runBegin = runEnd = o;
+    }
+    ++runEnd;
     previous.index.push_back(static_cast<int>(i));
     append(this->Gid[i], state.X[i], this->Input[i], state.V[i], state.Res[i], state.Det[i],
-      state.FairDisp[i], state.Stat[i], state.Motions.empty() ? AffineMotion() : state.Motions[i],
-      t.ringIds.data() + r, t.restLengths.data() + r, static_cast<size_t>(t.ringOffsets[o + 1] - r),
-      t.nearIds.data() + q, t.nearWeights.data() + q,
-      static_cast<size_t>(t.nearOffsets[o + 1] - q));
+      state.FairDisp[i], state.Stat[i], state.Motions.empty() ? AffineMotion() : state.Motions[i]);
   }
   for (; next_arrival != arrived.end(); ++next_arrival)
   {
     arrive(*next_arrival);
   }
+  flush();
   // The triangles that still have an owned vertex, each once, in order (those kept are sorted:
   // the received ones are merged in).
   if (!std::is_sorted(this->Tris.begin(), this->Tris.begin() + trianglesBefore, TriangleLess))
@@ -295,6 +333,7 @@ long long PartitionedMesh::Migrate(TrackerState& state)
     this->Tris.end());
   this->Own.assign(this->Gid.size(), 1);
   this->Input = std::move(input);
+  this->SpareTopo = std::move(this->Topo);
   this->Topo = std::move(topo);
   state = std::move(next);
   timer.reset();
@@ -302,6 +341,8 @@ long long PartitionedMesh::Migrate(TrackerState& state)
   {
     stuck += 1; // a ghost no neighbour owns: reported like a vertex that could not move
   }
+  this->SpareRing = std::move(previous.ring);
+  this->SpareNear = std::move(previous.near);
   return stuck;
 }
 }
