@@ -611,7 +611,9 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
   // or without remeshing elsewhere).
   // Not in a distributed run (ImportState): the mesh's changes are not distributed yet.
   const bool local = !this->Dist.Distributed();
-  const std::vector<std::int64_t> ids = this->Attr.ids; // band flow's state goes by them
+  // The ids before a change (band flow's state goes by them), kept only where one can happen.
+  const bool mayChange = local && (remeshing.topologyChange || remeshing.enabled);
+  const std::vector<std::int64_t> ids = mayChange ? this->Attr.ids : std::vector<std::int64_t>();
   std::vector<char> active;
   bool changed = local && remeshing.topologyChange && this->Contour &&
     this->ChangeTopology(f1, parallelFor, active);
