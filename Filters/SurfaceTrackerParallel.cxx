@@ -11,6 +11,8 @@
 #include "vtkInformation.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
+#include "vtkCellData.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -325,11 +327,32 @@ bool DistributedRun::Start(vtkImageData* image, vtkDataArray* scalars, GridField
     return false;
   }
   PartitionTracker::Mesh mesh;
+  // Remeshing carries the numeric point arrays with the vertices (interpolated on splits), and a
+  // TrackedPointId array of the surface gives the global ids (the persistent ids of the output).
+  std::vector<std::int64_t> given;
+  this->Changes.clear();
+  this->Carried = CarriedArrays();
+  if (options.remeshing.enabled && initial.mesh)
+  {
+    MeshAttributes attributes = CarryArrays(initial.mesh, initial.points, this->Carried);
+    attributes.point.pop_back(); // the input positions: the partition has them
+    mesh.channels = std::move(attributes.point);
+    given = std::move(attributes.ids);
+    for (const std::string& name : this->Carried.dropped)
+    {
+      if (first)
+      {
+        warnings.push_back("the array '" + name +
+          "' of the initial mesh is not numeric: it is not carried to the output once the mesh "
+          "is remeshed");
+      }
+    }
+  }
   mesh.points = std::move(initial.points);
   mesh.ids.resize(mesh.points.size());
   for (size_t i = 0; i < mesh.ids.size(); ++i)
   {
-    mesh.ids[i] = surface ? static_cast<GlobalId>(i) : initial.ids[i];
+    mesh.ids[i] = !surface ? initial.ids[i] : given.empty() ? static_cast<GlobalId>(i) : given[i];
   }
   const ContourOrder order(field.Dimensions());
   for (size_t t = 0; t < initial.triangles.size(); ++t)
@@ -346,6 +369,7 @@ bool DistributedRun::Start(vtkImageData* image, vtkDataArray* scalars, GridField
   }
   const bool started = this->Run->Start(
     field, std::move(mesh), options, DistributedGhostLevels, SMPFor, LocatorSearch);
+  this->Changes.assign(1, this->Run->Changes());
   if (!surface)
   {
     // "No surface" holds for the whole grid only.
@@ -362,15 +386,28 @@ bool DistributedRun::Start(vtkImageData* image, vtkDataArray* scalars, GridField
 
 std::string DistributedRun::Step(const GridField& f0, const GridField& f1, double dt, double time)
 {
-  const long long stranded = this->Run->Stranded();
+  const long long stranded = this->Run->Stranded(), refused = this->Run->RemeshRefused();
   this->Run->Step(f0, f1, dt, SMPFor);
   const long long misses = this->TakeMisses();
   const long long lost = this->Run->Stranded() - stranded;
+  std::string report;
+  if (this->Run->Tracker().Options().remeshing.enabled)
+  {
+    this->Changes.push_back(this->Run->Changes());
+    report = CapWarning(this->Changes.back(), time);
+    if (this->Run->RemeshRefused() > refused)
+    {
+      report += std::string(report.empty() ? "" : "; ") + "distributed remeshing, step to time " +
+        std::to_string(time) + ": the remesher refused the part of " +
+        std::to_string(this->Run->RemeshRefused() - refused) +
+        " processes (left as they were)";
+    }
+  }
   if (misses == 0 && lost == 0)
   {
-    return {};
+    return report;
   }
-  return "distributed tracking, step to time " + std::to_string(time) + ": " +
+  return report + (report.empty() ? "" : "; ") + "distributed tracking, step to time " + std::to_string(time) + ": " +
     std::to_string(misses) + " field evaluations fell outside their process's " +
     std::to_string(DistributedGhostLevels) + " ghost levels and " + std::to_string(lost) +
     " vertices or ghosts lay beyond the neighbouring processes (vertices moving several cells in "
@@ -385,7 +422,48 @@ PartitionTracker::Output DistributedRun::Output(const GridField& field)
 void DistributedRun::FillOutput(vtkPolyData* output, const GridField& field, vtkPolyData* structure)
 {
   const bool surface = structure->GetNumberOfPoints() > 0;
-  FillPiece(output, this->Output(field), surface ? structure : nullptr);
+  const PartitionTracker::Output piece = this->Output(field);
+  if (!this->Run->Tracker().Options().remeshing.enabled)
+  {
+    FillPiece(output, piece, surface ? structure : nullptr);
+    return;
+  }
+  // Remeshed: the carried point arrays (after the rest position), the cell arrays of each
+  // triangle's input cell, the persistent ids and the counts.
+  FillPiece(output, piece, nullptr);
+  const vtkIdType n = static_cast<vtkIdType>(piece.ids.size());
+  if (this->Carried.prototype)
+  {
+    vtkPointData* prototype = this->Carried.prototype->GetPointData();
+    std::vector<Channel> channels;
+    size_t offset = 3;
+    for (int a = 0; a < prototype->GetNumberOfArrays(); ++a)
+    {
+      const size_t m = static_cast<size_t>(prototype->GetArray(a)->GetNumberOfComponents());
+      Channel c{ "", static_cast<int>(m), ChannelMode::Linear, {} };
+      c.values.reserve(m * piece.ids.size());
+      for (size_t i = 0; i < piece.ids.size(); ++i)
+      {
+        const auto begin = piece.carried.begin() + i * piece.width + offset;
+        c.values.insert(c.values.end(), begin, begin + m);
+      }
+      offset += m;
+      channels.push_back(std::move(c));
+    }
+    Restore(channels, prototype, n, output->GetPointData());
+  }
+  if (surface)
+  {
+    vtkCellData* cd = output->GetCellData();
+    const vtkIdType m = static_cast<vtkIdType>(piece.cells.size());
+    cd->CopyAllocate(structure->GetCellData(), m);
+    for (vtkIdType c = 0; c < m; ++c)
+    {
+      cd->CopyData(structure->GetCellData(), static_cast<vtkIdType>(piece.cells[c]), c);
+    }
+  }
+  AddChangeArrays(
+    std::vector<std::int64_t>(piece.ids.begin(), piece.ids.end()), this->Changes, output);
 }
 
 long long DistributedRun::SentBytes() const

@@ -9,6 +9,7 @@
 #define SurfaceTrackerParallel_h
 
 #include "PartitionTracker.h"
+#include "SurfaceTrackerRemeshing.h"
 
 #include <atomic>
 #include <memory>
@@ -95,6 +96,9 @@ private:
   std::unique_ptr<ControllerCommunicator> Comm;
   std::unique_ptr<PartitionTracker> Run;
   std::shared_ptr<std::atomic<long long>> Misses;
+  // Remeshing: the carried arrays' prototypes, and what changed at each frame (the start first).
+  CarriedArrays Carried;
+  std::vector<MeshChanges> Changes;
 };
 }
 }

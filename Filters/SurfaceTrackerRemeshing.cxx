@@ -71,6 +71,7 @@ std::vector<Channel> Channels(vtkDataSetAttributes* from, vtkDataSetAttributes* 
   }
   return channels;
 }
+}
 
 // The channels (as many as the prototype's arrays, in order) as arrays of the prototype's types.
 void Restore(const std::vector<Channel>& channels, vtkDataSetAttributes* prototype, vtkIdType n,
@@ -99,7 +100,6 @@ void Restore(const std::vector<Channel>& channels, vtkDataSetAttributes* prototy
       to->SetActiveAttribute(index, role);
     }
   }
-}
 }
 
 MeshAttributes CarryArrays(
@@ -187,7 +187,12 @@ void RemeshedOutput(const MeshTracker& tracker, const CarriedArrays& carried, vt
 void AddChangeArrays(
   const MeshTracker& tracker, const std::vector<MeshChanges>& changes, vtkPolyData* output)
 {
-  const std::vector<std::int64_t>& id = tracker.Attributes().ids;
+  AddChangeArrays(tracker.Attributes().ids, changes, output);
+}
+
+void AddChangeArrays(
+  const std::vector<std::int64_t>& id, const std::vector<MeshChanges>& changes, vtkPolyData* output)
+{
   vtkNew<vtkIdTypeArray> ids;
   ids->SetName(TrackedPointIdName);
   ids->SetNumberOfTuples(static_cast<vtkIdType>(id.size()));

@@ -9,11 +9,13 @@
 #include "MeshTracker.h"
 
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <array>
 #include <string>
 #include <vector>
 
+class vtkDataSetAttributes;
 class vtkPoints;
 class vtkPolyData;
 
@@ -39,6 +41,16 @@ constexpr const char* TrackedPointIdName = "TrackedPointId";
 /// one-component integer point array TrackedPointId gives the ids (and is not a channel).
 MeshAttributes CarryArrays(
   vtkPolyData* mesh, const std::vector<Vec3>& inputPoints, CarriedArrays& carried);
+
+/// Channels (each n tuples) back as arrays of the prototype's names, types and roles, added
+/// to `to`.
+void Restore(const std::vector<Channel>& channels, vtkDataSetAttributes* prototype, vtkIdType n,
+  vtkDataSetAttributes* to);
+
+/// The point array TrackedPointId of `ids`, added to `output`'s point data, and the field data
+/// counts of each tracked frame (`changes`, the start first) as AddChangeArrays gives them.
+void AddChangeArrays(
+  const std::vector<std::int64_t>& ids, const std::vector<MeshChanges>& changes, vtkPolyData* output);
 
 /// Double-precision vtkPoints of `X`.
 vtkSmartPointer<vtkPoints> MakePoints(const std::vector<Vec3>& X);

@@ -243,7 +243,7 @@ int vtkSurfaceTracker::RequestUpdateExtent(
     in.Piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
       ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
       : 0;
-    // Remeshing and topology change are not distributed: those runs gather.
+    // Topology change is not distributed: those runs gather.
     in.Controller = this->NotDistributed()
       ? nullptr
       : surftrack::adapter::PieceController(in.Piece, in.NumberOfPieces);
@@ -437,7 +437,7 @@ int vtkSurfaceTracker::RequestData(
     vtkWarningMacro(<< "the output is asked for in " << in.NumberOfPieces
                     << " pieces, and distributed tracking does not support this configuration"
                     << (this->NotDistributed()
-                           ? " (remeshing and topology change are not distributed)"
+                           ? " (topology change is not distributed)"
                            : "")
                     << ": piece 0 reads the whole field and tracks the whole mesh, the other "
                        "pieces are empty (docs/PARALLEL.md)");

@@ -44,8 +44,10 @@
  * an input or of a parameter, or ResetCache() starts again from StartTime.
  *
  * Pieces (MPI, streaming): asked for one piece per MPI process, the filter tracks distributed,
- * each process its piece of the mesh, with the serial result. Otherwise (remeshing or topology
- * change on, pieces that are not one per process) it gathers: piece 0 reads the whole field and
+ * each process its piece of the mesh, with the serial result (with Remeshing on, each process
+ * remeshes its part with the piece boundary locked: nothing duplicated or lost, not the serial
+ * mesh to the bit). Otherwise (topology change on, pieces that are not one per process) it
+ * gathers: piece 0 reads the whole field and
  * tracks the whole mesh, exactly as one piece would, and warns that it does; the other pieces are
  * empty, with every array (docs/PARALLEL.md).
  *
@@ -394,9 +396,8 @@ private:
   bool StartTracking(vtkImageData* image, vtkDataArray* scalars, vtkPolyData* surface);
   bool StartDistributed(vtkImageData* image, vtkDataArray* scalars, vtkPolyData* surface);
   // Options whose runs gather onto piece 0 instead of running distributed (docs/PARALLEL.md):
-  // remeshing and topology change (splits, collapses and flips near a piece boundary need an
-  // agreed order).
-  bool NotDistributed() const { return this->Remeshing || this->TopologyChange; }
+  // topology change (replaced regions near a piece boundary are not designed yet).
+  bool NotDistributed() const { return this->TopologyChange; }
   void Started();
   void AdvanceTracking();
   // The distributed run's state (null: not distributed).

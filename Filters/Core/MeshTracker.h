@@ -89,6 +89,10 @@ struct MeshChanges
 /// cells, converged below the smaller of 1e-9 length units and 1e-9 cells.
 ProjectionLimits StepLimits(const GridField& f, int iterations);
 
+/// The surface f = iso of `field` for Remesh (Remesh.h): Newton projection within `limits`
+/// (refused where it reaches no surface), and the gradient's direction as the normal.
+SurfaceCallbacks LevelSetSurface(const GridField& field, double iso, ProjectionLimits limits);
+
 /// The median radius of curvature (inverse root mean square of the principal curvatures,
 /// sqrt(2 H^2 - K)) of field at the tracked points X (status Tracked) owned here, over all
 /// processes of the distribution; without any, the grid's width.
@@ -123,6 +127,10 @@ struct TrackerState
   MeshRings Ring;
   Neighbourhoods Near;
   std::vector<AffineMotion> Motions; ///< band flow's warm start (empty: none yet)
+  /// Distributed remeshing only (PartitionTracker; MeshTracker neither reads nor exports it):
+  /// CarriedWidth doubles per vertex, the carried arrays.
+  std::vector<double> Carried;
+  int CarriedWidth = 0;
 };
 
 class MeshTracker
@@ -194,6 +202,11 @@ public:
   ///@}
   /// The row-scaling length (see Velocity.h), measured by Start().
   double LengthScale() const { return this->Length; }
+  /// The target edge length on `field`'s grid.
+  double TargetLength(const GridField& field) const;
+  /// Whether an edge of the mesh (not at a vertex stopped outside the grid) lies outside
+  /// [4/5, 4/3] of the target length: remeshing's trigger after a step.
+  bool OutOfBand(const GridField& field) const;
 
 private:
   /// Everything that follows from the points and triangles: the rings (rest lengths: the current
@@ -219,13 +232,9 @@ private:
   /// back.
   SurfaceMesh Pack();
   void Unpack(SurfaceMesh&& mesh);
-  /// The target edge length on `field`'s grid.
-  double TargetLength(const GridField& field) const;
   /// RemeshOptions::maxVertices: 8 times the vertices of the start's mesh, or of a mesh of edge
   /// length L over its area if more (so the surface may grow 8-fold before splits stop).
   std::size_t VertexCap(const GridField& field) const;
-  /// True when an edge is outside [4/5, 4/3] L.
-  bool OutOfBand(const GridField& field) const;
 
   /// The field's samples at positions P (#V), interpolated at a in [0, 1] between the frames;
   /// flags the vertices outside the grid or degenerate, which are not sampled (sampled[i] = 0).

@@ -127,15 +127,10 @@ void MeshTracker::Unpack(SurfaceMesh&& m)
   this->NextId = m.nextId;
 }
 
-bool MeshTracker::Remesh(const GridField& field, int iterations, Relaxation relaxation,
-  std::vector<char> active, const ParallelFor& parallelFor)
+SurfaceCallbacks LevelSetSurface(const GridField& field, double iso, ProjectionLimits limits)
 {
-  SurfaceMesh m = this->Pack();
-  m.active = std::move(active);
-  const double iso = this->Opt.iso;
-  const ProjectionLimits limits = StepLimits(field, this->Opt.projection.iterations);
   SurfaceCallbacks surface;
-  surface.project = [&](Vec3& x) {
+  surface.project = [&field, iso, limits](Vec3& x) {
     Vec3 y = x;
     const ProjectionResult r =
       ProjectOntoLevelSet(field, iso, y, limits.iterations, limits.tolerance, limits.maxStep);
@@ -146,7 +141,7 @@ bool MeshTracker::Remesh(const GridField& field, int iterations, Relaxation rela
     x = y;
     return true;
   };
-  surface.normal = [&](const Vec3& x, Vec3& normal) {
+  surface.normal = [&field](const Vec3& x, Vec3& normal) {
     Jet jet;
     if (!field.Evaluate(x, 1, jet) || !(jet.g.squaredNorm() > 0.0) || !jet.g.allFinite())
     {
@@ -155,6 +150,16 @@ bool MeshTracker::Remesh(const GridField& field, int iterations, Relaxation rela
     normal = jet.g.normalized();
     return true;
   };
+  return surface;
+}
+
+bool MeshTracker::Remesh(const GridField& field, int iterations, Relaxation relaxation,
+  std::vector<char> active, const ParallelFor& parallelFor)
+{
+  SurfaceMesh m = this->Pack();
+  m.active = std::move(active);
+  const SurfaceCallbacks surface = LevelSetSurface(
+    field, this->Opt.iso, StepLimits(field, this->Opt.projection.iterations));
   RemeshOptions options;
   options.targetEdgeLength = this->TargetLength(field);
   options.iterations = iterations;

@@ -218,6 +218,19 @@ void PartitionedMesh::Remap(TrackerState& state, const std::vector<GlobalId>& ne
   {
     remap(state.Motions, AffineMotion());
   }
+  const size_t w = static_cast<size_t>(state.CarriedWidth);
+  if (w > 0)
+  {
+    std::vector<double> out(n * w, 0.0);
+    for (size_t i = 0; i < n; ++i)
+    {
+      if (from[i] >= 0 && (static_cast<size_t>(from[i]) + 1) * w <= state.Carried.size())
+      {
+        std::copy_n(state.Carried.begin() + from[i] * w, w, out.begin() + i * w);
+      }
+    }
+    state.Carried.swap(out);
+  }
   this->Gid = newIds;
   this->IndexIds();
   this->Own = std::move(newOwned);

@@ -32,6 +32,7 @@ struct Migrant
   double res, det, fair;
   VertexStatus stat;
   AffineMotion motion; // band flow's warm start
+  std::vector<double> carried; // distributed remeshing: the carried arrays
   std::vector<GlobalId> ring, near;
   std::vector<double> rest, weights;
 };
@@ -46,6 +47,7 @@ long long PartitionedMesh::Migrate(TrackerState& state)
   }
   const int me = this->C.Rank();
   const size_t nn = this->Neighbours.size();
+  const size_t width = static_cast<size_t>(state.CarriedWidth);
   std::vector<std::vector<int>> leaving(nn);
   std::vector<char> leaves(this->Gid.size(), 0);
   long long stuck = 0, moving = 0;
@@ -93,6 +95,7 @@ long long PartitionedMesh::Migrate(TrackerState& state)
     m.fair = state.FairDisp[i];
     m.stat = state.Stat[i];
     m.motion = state.Motions.empty() ? AffineMotion() : state.Motions[i];
+    m.carried.assign(state.Carried.begin() + i * width, state.Carried.begin() + (i + 1) * width);
     const int o = ownedIndex[i];
     const Connectivity& t = this->Topo;
     m.ring.assign(t.ringIds.begin() + t.ringOffsets[o], t.ringIds.begin() + t.ringOffsets[o + 1]);
@@ -148,6 +151,10 @@ long long PartitionedMesh::Migrate(TrackerState& state)
       {
         out.Put(m.motion);
       }
+      if (width > 0)
+      {
+        out.PutVector(m.carried);
+      }
       out.PutVector(m.ring);
       out.PutVector(m.rest);
       out.PutVector(m.near);
@@ -181,6 +188,10 @@ long long PartitionedMesh::Migrate(TrackerState& state)
       if (withMotions)
       {
         m.motion = in.Get<AffineMotion>();
+      }
+      if (width > 0)
+      {
+        m.carried = in.GetVector<double>();
       }
       m.ring = in.GetVector<GlobalId>();
       m.rest = in.GetVector<double>();
@@ -227,9 +238,12 @@ long long PartitionedMesh::Migrate(TrackerState& state)
   topo.restLengths.reserve(this->Topo.ringIds.size());
   topo.nearIds.reserve(this->Topo.nearIds.size());
   topo.nearWeights.reserve(this->Topo.nearIds.size());
+  next.CarriedWidth = state.CarriedWidth;
   auto append = [&](GlobalId id, const Vec3& x, const Vec3& in, const Vec3& v, double res,
-                  double det, double fair, VertexStatus stat, const AffineMotion& motion) {
+                  double det, double fair, VertexStatus stat, const AffineMotion& motion,
+                  const double* carried) {
     ids.push_back(id);
+    next.Carried.insert(next.Carried.end(), carried, carried + width);
     if (motions)
     {
       next.Motions.push_back(motion);
@@ -274,7 +288,8 @@ long long PartitionedMesh::Migrate(TrackerState& state)
   auto arrive = [&](const Migrant& m) {
     flush();
     previous.index.push_back(-1);
-    append(m.id, m.x, m.input, m.v, m.res, m.det, m.fair, m.stat, m.motion);
+    append(m.id, m.x, m.input, m.v, m.res, m.det, m.fair, m.stat, m.motion,
+      m.carried.data());
     topo.ringIds.insert(topo.ringIds.end(), m.ring.begin(), m.ring.end());
     topo.restLengths.insert(topo.restLengths.end(), m.rest.begin(), m.rest.end());
     topo.ringOffsets.push_back(static_cast<int>(topo.ringIds.size()));
@@ -302,7 +317,8 @@ long long PartitionedMesh::Migrate(TrackerState& state)
     ++runEnd;
     previous.index.push_back(static_cast<int>(i));
     append(this->Gid[i], state.X[i], this->Input[i], state.V[i], state.Res[i], state.Det[i],
-      state.FairDisp[i], state.Stat[i], state.Motions.empty() ? AffineMotion() : state.Motions[i]);
+      state.FairDisp[i], state.Stat[i], state.Motions.empty() ? AffineMotion() : state.Motions[i],
+      state.Carried.data() + i * width);
   }
   for (; next_arrival != arrived.end(); ++next_arrival)
   {

@@ -138,6 +138,28 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
   this->Opt = options;
   this->Stuck = 0;
   this->T = MeshTracker();
+  this->Search = search;
+  this->Change = MeshChanges();
+  this->Changed = false;
+  this->Refused = 0;
+  // Remeshing carries the rest positions and the given arrays with the vertices.
+  const bool remeshing = options.remeshing.enabled;
+  this->Layout.clear();
+  this->Width = 0;
+  if (remeshing)
+  {
+    this->Layout.push_back({ "rest position", 3, ChannelMode::Linear, {} });
+    for (const Channel& c : mesh.channels)
+    {
+      this->Layout.push_back({ c.name, c.components, c.mode, {} });
+    }
+    for (const Channel& c : this->Layout)
+    {
+      this->Width += c.components;
+    }
+  }
+  std::vector<double> carried;
+  GlobalId largest = -1;
   this->Spent = PartitionTimes();
   PhaseTimer timer(this->Spent, PartitionTimes::Start);
   PartitionedMesh& part = *this->P;
@@ -157,10 +179,20 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
   {
     const Vec3& x = mesh.points[k];
     const bool mine = x.allFinite() ? part.Boxes().Owns(me, x) : me == 0;
+    largest = std::max(largest, mesh.ids[k]);
     if (mine && (ids.empty() || ids.back() != mesh.ids[k]))
     {
       ids.push_back(mesh.ids[k]);
       points.push_back(x);
+      if (remeshing)
+      {
+        carried.insert(carried.end(), 3, 0.0); // the rest position, once remeshed
+        for (const Channel& c : mesh.channels)
+        {
+          const size_t m = static_cast<size_t>(c.components);
+          carried.insert(carried.end(), c.values.begin() + k * m, c.values.begin() + (k + 1) * m);
+        }
+      }
     }
   }
   std::vector<GlobalTriangle> tris;
@@ -180,6 +212,8 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
   // neighbours (which reads the ghosts: the rings and their flags); the vertices that left the
   // box move.
   TrackerState s;
+  s.Carried = std::move(carried);
+  s.CarriedWidth = this->Width;
   s.X = std::move(points);
   std::vector<char> lost = ProjectInitialPoints(field, options, normals, s.X, s.Stat, parallelFor);
   const size_t n = s.X.size();
@@ -216,6 +250,7 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
 
   // Neighbours: within the ghost layer, the fit radius and a margin for stretched edges.
   const double radius = FitRadius(options, this->Length, field.MeanSpacing());
+  this->Radius = radius;
   const double cell = part.Boxes().spacing.minCoeff();
   part.SetReach(ghostCells + 2 + static_cast<int>(std::ceil(radius / cell)));
   this->BuildRings(s);
@@ -228,8 +263,21 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
     ++this->Stuck;
   }
   part.Sync({ Entries(s.X), Entries(s.Stat) });
+  this->Carried = std::move(s.Carried);
   this->T.ImportState(
     std::move(s), part.LocalTriangles(), options, this->Length, part.MakeDistribution());
+  if (remeshing)
+  {
+    // Fresh ids above every id of the input (on every process: the whole surface, or the
+    // contours' edge keys).
+    long long top = largest;
+    for (long long v : comm.AllGather({ largest }))
+    {
+      top = std::max(top, v);
+    }
+    this->IdBase = top + 1;
+    this->RemeshMesh(field, options.remeshing.initialIterations, Relaxation::All, true, parallelFor);
+  }
   return true;
 }
 
@@ -523,8 +571,17 @@ void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
     PhaseTimer timer(this->Spent, PartitionTimes::Numerics);
     this->T.Step(f0, f1, dt, parallelFor, timings);
   }
+  this->Change = MeshChanges();
+  if (this->Opt.remeshing.enabled && this->P->Comm().Sum(this->T.OutOfBand(f1) ? 1 : 0) > 0)
+  {
+    PhaseTimer timer(this->Spent, PartitionTimes::Numerics);
+    this->RemeshMesh(f1, this->Opt.remeshing.stepIterations, Relaxation::Touched, false, parallelFor);
+    return;
+  }
   TrackerState s;
   this->T.ExportState(s);
+  s.Carried = std::move(this->Carried);
+  s.CarriedWidth = this->Width;
   this->P->StoreRestLengths(s.Ring); // band flow carries them with the strain
   this->Stuck += this->P->Migrate(s);
   PhaseTimer timer(this->Spent, PartitionTimes::Import);
@@ -532,6 +589,7 @@ void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
   // mesh normals of the searches).
   this->P->Sync({ Entries(s.X), Entries(s.V), Entries(s.Res), Entries(s.Det), Entries(s.FairDisp),
     Entries(s.Stat) });
+  this->Carried = std::move(s.Carried);
   this->T.ImportState(
     std::move(s), this->P->LocalTriangles(), this->Opt, this->Length, this->P->MakeDistribution());
 }
@@ -552,9 +610,16 @@ PartitionTracker::Output PartitionTracker::MakeOutput(
   all.fairing = this->T.FairingDisplacement();
   all.status = this->T.Status();
   this->T.SurfaceMeasures(field, all.normalSpeed, all.surfaceDistance, parallelFor);
-  part.Sync({ Entries(all.points), Entries(all.input), Entries(all.velocity), Entries(all.residual),
-    Entries(all.determinacy), Entries(all.fairing), Entries(all.status), Entries(all.normalSpeed),
-    Entries(all.surfaceDistance) });
+  std::vector<VertexArray> arrays = { Entries(all.points), Entries(all.input),
+    Entries(all.velocity), Entries(all.residual), Entries(all.determinacy), Entries(all.fairing),
+    Entries(all.status), Entries(all.normalSpeed), Entries(all.surfaceDistance) };
+  const size_t width = static_cast<size_t>(this->Width);
+  all.carried = this->Carried;
+  if (width > 0)
+  {
+    arrays.push_back({ all.carried.data(), width * sizeof(double) });
+  }
+  part.Sync(arrays);
 
   // The triangles this process outputs, and the vertices they and it own.
   const size_t n = all.ids.size();
@@ -581,6 +646,7 @@ PartitionTracker::Output PartitionTracker::MakeOutput(
   }
   std::vector<int> index(n, -1);
   Output out;
+  out.width = this->Width;
   for (size_t i = 0; i < n; ++i)
   {
     if (!keep[i])
@@ -599,6 +665,8 @@ PartitionTracker::Output PartitionTracker::MakeOutput(
     out.normalSpeed.push_back(all.normalSpeed[i]);
     out.surfaceDistance.push_back(all.surfaceDistance[i]);
     out.status.push_back(all.status[i]);
+    out.carried.insert(
+      out.carried.end(), all.carried.begin() + i * width, all.carried.begin() + (i + 1) * width);
   }
   for (const auto& t : tris)
   {

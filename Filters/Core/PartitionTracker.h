@@ -24,6 +24,11 @@ public:
     std::vector<GlobalId> ids;
     std::vector<Vec3> points;
     std::vector<GlobalTriangle> triangles;
+    /// With options.remeshing.enabled: the point arrays to carry (each a tuple per point, in
+    /// the order of `points`; values interpolated on splits, Linear, or copied, Nearest), which
+    /// the output gives back (Output::carried). Cell arrays are carried as each triangle's input
+    /// cell (GlobalTriangle::cell), from which a new triangle takes its parent's.
+    std::vector<Channel> channels;
   };
 
   /// Starts on the first frame (a window of the grid holding this process's box and
@@ -31,12 +36,14 @@ public:
   /// those the projection took out of it, measures the length scale over all processes, builds
   /// the rings and (rigid completion, band flow) the fit neighbourhoods exactly as the serial
   /// run does.
+  /// With options.remeshing.enabled the start is then remeshed (RemeshMesh below).
   /// False on every process when no process has a point.
   bool Start(const GridField& field, Mesh mesh, const TrackerOptions& options, int ghostCells,
     const ParallelFor& parallelFor = SerialFor, const NeighbourSearch& search = ExhaustiveSearch);
 
   /// One step (MeshTracker::Step on the owned vertices), then the vertices that left this box
-  /// move to their new owners.
+  /// move to their new owners. With options.remeshing.enabled, when an edge on any process left
+  /// [4/5, 4/3] of the target length, the mesh is then remeshed (RemeshMesh below).
   void Step(const GridField& f0, const GridField& f1, double dt,
     const ParallelFor& parallelFor = SerialFor, StepTimings* timings = nullptr);
 
@@ -51,6 +58,10 @@ public:
     std::vector<VertexStatus> status;
     std::vector<std::array<int, 3>> triangles; ///< indices into the arrays above
     std::vector<GlobalId> cells;               ///< each triangle's input cell (-1: contoured)
+    /// With remeshing: each vertex's carried point arrays (Mesh::channels, their components in
+    /// order; `width` per vertex).
+    std::vector<double> carried;
+    int width = 0;
   };
   /// On `field`, the frame of the last Start() or Step().
   Output MakeOutput(const GridField& field, const ParallelFor& parallelFor = SerialFor);
@@ -67,6 +78,24 @@ public:
   /// Where this process's time went since the start (Start included).
   const PartitionTimes& Times() const { return this->Spent; }
   PartitionedMesh& Part() { return *this->P; }
+  /// What remeshing did in the last Start() or Step(), summed over the processes.
+  const MeshChanges& Changes() const { return this->Change; }
+  /// True once remeshing changed the mesh (the output's points are no longer the input's).
+  bool MeshHasChanged() const { return this->Changed; }
+  /// Remeshings (summed over the processes) in which the remesher refused a process's part
+  /// (Remesh.h's RemeshCounts::error: it stayed as it was).
+  long long RemeshRefused() const { return this->Refused; }
+
+  /// Remeshes this process's part (Remesh.h, with the tracker's options) where nothing another
+  /// process holds can change: the ghosts and the owned vertices within two rings of one are
+  /// locked (never moved, collapsed away or on a split or flipped edge; docs/PARALLEL.md), and a
+  /// vertex stopped outside the grid as in a serial run. New vertices take ids of this
+  /// process's own residue (above every id given so far, in steps of the process count); the
+  /// connectivity is then derived again as at the start, the rest lengths from the carried rest
+  /// positions as a serial run's after a change. `start`: the start's remeshing (the remeshed
+  /// points become the rest and input positions). Collective.
+  void RemeshMesh(const GridField& field, int iterations, Relaxation relaxation, bool start,
+    const ParallelFor& parallelFor);
 
 private:
   // The start's pieces.
@@ -80,6 +109,19 @@ private:
   TrackerOptions Opt;
   double Length = 1.0;
   long long Stuck = 0;
+  // Remeshing: the carried arrays' layout (the rest position first, then Mesh::channels, with
+  // no values), their values between steps, the neighbour search of the start, the next fresh
+  // id's base (every process's fresh ids so far lie below it), the vertex cap.
+  std::vector<Channel> Layout;
+  std::vector<double> Carried;
+  int Width = 0;
+  NeighbourSearch Search;
+  double Radius = 0.0; // the fit neighbourhoods' (0: none)
+  long long Refused = 0;
+  GlobalId IdBase = 0;
+  std::size_t Cap = 0;
+  MeshChanges Change;
+  bool Changed = false;
 };
 }
 

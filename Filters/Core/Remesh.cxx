@@ -250,6 +250,10 @@ void Remesher::Flip()
     }
     const HH h0 = this->M.halfedge_handle(eh, 0), h1 = this->M.halfedge_handle(eh, 1);
     const VH a = this->M.from_vertex_handle(h0), b = this->M.to_vertex_handle(h0);
+    if (!this->Opt.flipLockedEdges && (this->Locked(a) || this->Locked(b)))
+    {
+      continue;
+    }
     const VH c = this->M.to_vertex_handle(this->M.next_halfedge_handle(h0));
     const VH d = this->M.to_vertex_handle(this->M.next_halfedge_handle(h1));
     const VH quad[4] = { a, b, c, d };

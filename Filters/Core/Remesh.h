@@ -67,7 +67,11 @@ namespace surftrack
 enum class ChannelMode
 {
   Linear, ///< interpolated (floating-point arrays, texture coordinates, the tracker's arrays)
-  Nearest ///< copied, never blended (integer and categorical arrays)
+  Nearest, ///< copied, never blended (integer and categorical arrays)
+  /// Cell channels only: copied from the triangle a new one comes from (on a flip, from the
+  /// first of the two), never blended, and not a border that flips keep (e.g. the input cell a
+  /// triangle descends from).
+  Parent
 };
 
 /// A per-vertex or per-triangle attribute: #elements x components doubles, row-major.
@@ -89,6 +93,9 @@ struct SurfaceMesh
   /// #V persistent ids (empty: Remesh() assigns nextId, nextId + 1, ... to the input vertices).
   std::vector<std::int64_t> ids;
   std::int64_t nextId = 0; ///< the next fresh id: larger than every id ever given
+  /// The step between fresh ids (nextId, nextId + idStride, ...): e.g. the number of processes,
+  /// each starting from its own residue, so that their fresh ids never meet.
+  std::int64_t idStride = 1;
   /// #V or empty: a locked vertex (nonzero) is never moved, projected or collapsed away, and its
   /// edges are not split (e.g. a vertex the tracker stopped). Only a locked point may be
   /// non-finite.
@@ -127,6 +134,9 @@ struct RemeshOptions
   /// Step 1 stops splitting once the mesh has this many vertices (0: no cap), a guard against
   /// a mesh that grows without bound (RemeshCounts::cappedSplits).
   std::size_t maxVertices = 0;
+  /// Whether step 3 flips edges with a locked endpoint (false: a locked vertex's edges and
+  /// triangles change only where a neighbour collapses onto it or an edge beside it splits).
+  bool flipLockedEdges = true;
 };
 
 /// What one Remesh() call did.

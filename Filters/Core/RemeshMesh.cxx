@@ -18,7 +18,8 @@ int Remesher::AppendVertexRow()
   {
     c.values.resize(c.values.size() + static_cast<size_t>(c.components), 0.0);
   }
-  this->S.ids.push_back(this->S.nextId++);
+  this->S.ids.push_back(this->S.nextId);
+  this->S.nextId += this->S.idStride;
   this->S.locked.push_back(0);
   this->Touched.push_back(1);
   this->Failed.push_back(0);

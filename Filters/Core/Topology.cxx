@@ -432,13 +432,15 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
     out.cellChannels.push_back(std::move(n));
   }
   out.nextId = m.nextId;
+  out.idStride = m.idStride;
   out.ids.resize(nv);
   out.locked.assign(nv, 0);
   result.active.assign(nv, 0);
   for (size_t i = 0; i < nv; ++i)
   {
     const bool old = i < static_cast<size_t>(firstNew);
-    out.ids[i] = old ? m.ids[oldOf[i]] : out.nextId++;
+    out.ids[i] = old ? m.ids[oldOf[i]] : out.nextId;
+    out.nextId += old ? 0 : out.idStride;
     out.locked[i] = old && !m.locked.empty() ? m.locked[oldOf[i]] : 0;
     result.active[i] = !old;
   }

@@ -4,8 +4,8 @@ PVD reader class asks for its piece (UpdateTimeStep(t, rank, N, 0)); the pieces 
 through the controller, which compares their union with a serial run of its own (piece 0 of 1):
 the same number of points, every point within 1e-9, every point array equal, with band flow (the
 default) and rigid completion, without a warning or an error; every rank checks that it tracked
-distributed (not gathered), and that with topology change or remeshing the rotation gathers onto
-piece 0 instead.
+distributed (not gathered), and that with topology change the rotation gathers onto piece 0
+instead.
 
 Usage: mpirun -np N pvbatch --symmetric TestParallelController.py SCENE [SCENE ...]"""
 import os
@@ -60,11 +60,9 @@ for name in sys.argv[1:]:
         pieces[method_name] = vtkPolyData()
         pieces[method_name].DeepCopy(tracker.GetOutput())
         sent[method_name] = tracker.GetSentBytes()
-    # Topology change (with the default, band flow) and remeshing (with rigid completion) are not
-    # distributed: the run gathers onto piece 0.
-    for options in ({'TopologyChange': True},
-                    {'Remeshing': True, 'VelocityMethod': vtkSurfaceTracker.RIGID_COMPLETION}) \
-            if name == 'rotation' else ():
+    # Topology change is not distributed: the run gathers onto piece 0 (remeshing is:
+    # TestParallelRemeshing.py).
+    for options in ({'TopologyChange': True},) if name == 'rotation' else ():
         gathered = vtkSurfaceTracker()
         gathered.SetInputConnection(field.GetOutputPort())
         for key, value in options.items():

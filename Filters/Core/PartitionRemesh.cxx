@@ -1,0 +1,282 @@
+// SurfaceTracking core: PartitionTracker::RemeshMesh, remeshing one process's part of a
+// distributed mesh with the piece boundary locked (PartitionTracker.h, docs/PARALLEL.md).
+#include "PartitionTracker.h"
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <numeric>
+
+namespace surftrack
+{
+namespace
+{
+// Per local vertex: the number of edges to the nearest ghost (INT_MAX beyond `depth`), over the
+// local triangles.
+std::vector<int> GhostDepth(const std::vector<char>& owned,
+  const std::vector<std::array<int, 3>>& triangles, int depth)
+{
+  const size_t n = owned.size();
+  std::vector<std::vector<int>> adjacent(n);
+  for (const auto& t : triangles)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      adjacent[t[e]].push_back(t[(e + 1) % 3]);
+      adjacent[t[(e + 1) % 3]].push_back(t[e]);
+    }
+  }
+  std::vector<int> d(n, INT_MAX), front;
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (!owned[i])
+    {
+      d[i] = 0;
+      front.push_back(static_cast<int>(i));
+    }
+  }
+  for (int level = 1; level <= depth && !front.empty(); ++level)
+  {
+    std::vector<int> next;
+    for (int i : front)
+    {
+      for (int j : adjacent[i])
+      {
+        if (d[j] == INT_MAX)
+        {
+          d[j] = level;
+          next.push_back(j);
+        }
+      }
+    }
+    front.swap(next);
+  }
+  return d;
+}
+
+void PushVec3(std::vector<double>& values, const Vec3& x)
+{
+  values.insert(values.end(), x.data(), x.data() + 3);
+}
+
+Vec3 Vec3At(const std::vector<double>& values, size_t i, size_t stride = 3, size_t offset = 0)
+{
+  const double* p = values.data() + i * stride + offset;
+  return Vec3(p[0], p[1], p[2]);
+}
+}
+
+void PartitionTracker::RemeshMesh(const GridField& field, int iterations, Relaxation relaxation,
+  bool start, const ParallelFor& parallelFor)
+{
+  PartitionedMesh& part = *this->P;
+  Communicator& comm = part.Comm();
+  TrackerState s;
+  this->T.ExportState(s);
+  const size_t n = part.Ids().size();
+  const size_t width = static_cast<size_t>(this->Width);
+
+  // The local mesh: the local triangles with their input cells.
+  SurfaceMesh m;
+  std::vector<double> cells;
+  for (const GlobalTriangle& t : part.Triangles())
+  {
+    const std::array<int, 3> l = { part.Local(t.v[0]), part.Local(t.v[1]), part.Local(t.v[2]) };
+    if (std::find(l.begin(), l.end(), -1) == l.end())
+    {
+      m.triangles.push_back(l);
+      cells.push_back(static_cast<double>(t.cell));
+    }
+  }
+  // Locked: the ghosts and the owned vertices next to one (docs/PARALLEL.md). An operation then
+  // changes only triangles whose corners are all owned: a split or a flip needs both endpoints
+  // unlocked (flipLockedEdges off), a collapse removes an unlocked vertex, and relaxation moves
+  // unlocked ones; the triangles around an unlocked vertex have no ghost corner.
+  const std::vector<int> depth = GhostDepth(part.Owned(), m.triangles, 1);
+  m.locked.resize(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    m.locked[i] = depth[i] <= 1 || s.Stat[i] == VertexStatus::OutsideGrid || !s.X[i].allFinite();
+  }
+  m.points = std::move(s.X);
+  m.ids = part.Ids();
+  m.idStride = comm.Size();
+  m.nextId = this->IdBase + comm.Rank();
+  // The carried arrays, then the input positions and the tracker's state, as channels.
+  for (size_t c = 0, offset = 0; c < this->Layout.size(); ++c)
+  {
+    Channel ch = this->Layout[c];
+    const size_t k = static_cast<size_t>(ch.components);
+    ch.values.resize(n * k);
+    for (size_t i = 0; i < n; ++i)
+    {
+      std::copy_n(this->Carried.begin() + i * width + offset, k, ch.values.begin() + i * k);
+    }
+    offset += k;
+    m.pointChannels.push_back(std::move(ch));
+  }
+  Channel input{ "input position", 3, ChannelMode::Linear, {} };
+  Channel velocity{ "Velocity", 3, ChannelMode::Linear, {} };
+  Channel status{ "Status", 1, ChannelMode::Nearest, {} };
+  for (size_t i = 0; i < n; ++i)
+  {
+    PushVec3(input.values, part.InputPoints()[i]);
+    PushVec3(velocity.values, s.V[i]);
+    status.values.push_back(static_cast<double>(s.Stat[i]));
+  }
+  m.pointChannels.push_back(std::move(input));
+  m.pointChannels.push_back(std::move(velocity));
+  m.pointChannels.push_back({ "Residual", 1, ChannelMode::Linear, std::move(s.Res) });
+  m.pointChannels.push_back({ "Determinacy", 1, ChannelMode::Linear, std::move(s.Det) });
+  m.pointChannels.push_back({ "FairingDisplacement", 1, ChannelMode::Linear, std::move(s.FairDisp) });
+  m.pointChannels.push_back(std::move(status));
+  m.cellChannels.push_back({ "input cell", 1, ChannelMode::Parent, std::move(cells) });
+
+  RemeshOptions options;
+  options.targetEdgeLength = this->T.TargetLength(field);
+  options.iterations = iterations;
+  options.relaxation = relaxation;
+  options.flipLockedEdges = false;
+  if (start)
+  {
+    // A process's part may grow to the whole mesh's cap (the surface can flow into one box).
+    this->Cap = 8 * static_cast<std::size_t>(std::max(1LL, comm.Sum(this->OwnedCount())));
+  }
+  options.maxVertices = this->Cap;
+  const RemeshCounts counts = Remesh(m,
+    options, LevelSetSurface(field, this->Opt.iso, StepLimits(field, this->Opt.projection.iterations)),
+    parallelFor);
+  const std::vector<long long> sums = comm.SumEach({ counts.splits, counts.collapses, counts.flips,
+    counts.cappedSplits, counts.error.empty() ? 0 : 1 });
+  this->Change = MeshChanges();
+  this->Change.splits = static_cast<long>(sums[0]);
+  this->Change.collapses = static_cast<long>(sums[1]);
+  this->Change.flips = static_cast<long>(sums[2]);
+  this->Change.cappedSplits = static_cast<long>(sums[3]);
+  this->Refused += sums[4];
+  this->Changed = true;
+  // The next fresh ids lie above every process's.
+  long long next = m.nextId;
+  for (long long v : comm.AllGather({ m.nextId }))
+  {
+    next = std::max(next, v);
+  }
+  this->IdBase = next;
+
+  // The owned vertices after the change: those owned before, and the new ones (each made here,
+  // within this box but for relaxation's moves: the migration below moves those that left it).
+  const size_t nv = m.points.size();
+  std::vector<char> mine(nv, 0);
+  for (size_t i = 0; i < nv; ++i)
+  {
+    const int before = part.Local(m.ids[i]);
+    mine[i] = before >= 0 ? part.Owned()[before] : 1;
+  }
+  std::vector<size_t> order;
+  for (size_t i = 0; i < nv; ++i)
+  {
+    if (mine[i])
+    {
+      order.push_back(i);
+    }
+  }
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return m.ids[a] < m.ids[b]; });
+  const std::vector<Channel>& pc = m.pointChannels;
+  const size_t tracker = this->Layout.size();
+  TrackerState next_state;
+  TrackerState& o = next_state;
+  o.CarriedWidth = this->Width;
+  std::vector<GlobalId> ids;
+  std::vector<Vec3> inputs;
+  const bool motions = !s.Motions.empty();
+  for (size_t i : order)
+  {
+    ids.push_back(m.ids[i]);
+    const Vec3 x = m.points[i];
+    o.X.push_back(x);
+    inputs.push_back(start ? x : Vec3At(pc[tracker].values, i));
+    o.V.push_back(Vec3At(pc[tracker + 1].values, i));
+    o.Res.push_back(pc[tracker + 2].values[i]);
+    o.Det.push_back(pc[tracker + 3].values[i]);
+    o.FairDisp.push_back(pc[tracker + 4].values[i]);
+    VertexStatus stat = static_cast<VertexStatus>(static_cast<int>(pc[tracker + 5].values[i]));
+    if (i < m.unprojected.size() && m.unprojected[i] && stat != VertexStatus::OutsideGrid)
+    {
+      stat = VertexStatus::Degenerate; // no surface within reach of its new position
+    }
+    o.Stat.push_back(stat);
+    if (motions)
+    {
+      // Band flow's warm start, kept by id (a new vertex has none), as a serial run's.
+      const int before = part.Local(m.ids[i]);
+      o.Motions.push_back(before >= 0 ? s.Motions[before] : AffineMotion());
+    }
+    const size_t first = o.Carried.size();
+    for (size_t c = 0; c < this->Layout.size(); ++c)
+    {
+      const size_t k = static_cast<size_t>(pc[c].components);
+      o.Carried.insert(o.Carried.end(), pc[c].values.begin() + i * k,
+        pc[c].values.begin() + (i + 1) * k);
+    }
+    if (start)
+    {
+      std::copy_n(x.data(), 3, o.Carried.begin() + first); // the remeshed start is the rest shape
+    }
+  }
+  std::vector<GlobalTriangle> tris;
+  const std::vector<double>& cell = m.cellChannels[0].values;
+  for (size_t t = 0; t < m.triangles.size(); ++t)
+  {
+    const auto& tri = m.triangles[t];
+    if (mine[tri[0]] || mine[tri[1]] || mine[tri[2]])
+    {
+      tris.push_back({ { m.ids[tri[0]], m.ids[tri[1]], m.ids[tri[2]] },
+        static_cast<GlobalId>(cell[t]) });
+    }
+  }
+  std::sort(tris.begin(), tris.end(), [](const GlobalTriangle& a, const GlobalTriangle& b) {
+    return a.cell != b.cell ? a.cell < b.cell : a.v < b.v;
+  });
+  m = SurfaceMesh();
+  s = TrackerState();
+  part.SetOwned(ids, std::move(inputs), std::move(tris));
+
+  // The connectivity again, as at the start: the rings (rest lengths from the rest positions
+  // where within a factor 2 of the current lengths, as a serial run's after a change), the
+  // migration of the vertices relaxation moved out of this box, the fit neighbourhoods.
+  this->BuildRings(o);
+  part.Sync({ { o.Carried.data(), width * sizeof(double) } });
+  PartitionedMesh::Connectivity topo = part.GetConnectivity();
+  for (size_t v = 0, q = 0; v < part.Ids().size(); ++v)
+  {
+    if (!part.Owned()[v])
+    {
+      continue;
+    }
+    const Vec3 rest = Vec3At(o.Carried, v, width);
+    for (int k = topo.ringOffsets[q]; k < topo.ringOffsets[q + 1]; ++k)
+    {
+      const int w = part.Local(topo.ringIds[k]);
+      const double r = (rest - Vec3At(o.Carried, static_cast<size_t>(w), width)).norm();
+      double& length = topo.restLengths[k];
+      length = r >= 0.5 * length && r <= 2.0 * length ? r : length;
+    }
+    ++q;
+  }
+  part.SetConnectivity(std::move(topo));
+  this->Stuck += part.Migrate(o);
+  if (this->Radius > 0.0)
+  {
+    this->BuildNeighbourhoods(o, this->Search, this->Radius);
+  }
+  if (!part.RebuildGhosts(o))
+  {
+    ++this->Stuck;
+  }
+  part.Sync({ Entries(o.X), Entries(o.V), Entries(o.Res), Entries(o.Det), Entries(o.FairDisp),
+    Entries(o.Stat), { o.Carried.data(), width * sizeof(double) } });
+  this->Carried = std::move(o.Carried);
+  this->T.ImportState(
+    std::move(o), part.LocalTriangles(), this->Opt, this->Length, part.MakeDistribution());
+}
+}

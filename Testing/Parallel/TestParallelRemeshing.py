@@ -1,0 +1,234 @@
+"""Distributed remeshing under MPI (mpirun -np N pvbatch --symmetric): on each rank a
+vtkSurfaceTracker with Remeshing on (band flow, the default method) asks for its piece; rank 0
+appends the pieces and checks them against a serial run of its own. Remeshing near a piece
+boundary runs in another order than in serial (the boundary strips are locked, docs/PARALLEL.md),
+so the result is not the serial one to the bit; the test checks what must hold regardless:
+
+- every rank tracked distributed, without a warning or an error, and remeshed (splits, collapses
+  or flips counted in the field data);
+- nothing duplicated or lost: the owned points' TrackedPointId values are unique over the ranks,
+  every triangle's corners are owned points of some rank, no edge has more than two triangles,
+  and the closed scenes' meshes are closed;
+- the connected components as the serial run's, the vertex count within 20 % of it (the locked
+  strips are not refined: measured 1716 against 2056 on the fluid at 3 ranks, within 4 % on the
+  others);
+- triangle quality and distance to the surface near the serial run's (min-angle 1st percentile
+  at most 5 degrees lower: measured 36.2-38.9 against 40.0-40.1 on the rotation and translation;
+  the largest |SurfaceDistance| at most 1.5 times the serial's plus a hundredth of a cell);
+- the carried arrays: a linear function of the input position painted on the surface stays that
+  function of each vertex's carried input position (splits interpolate both alike; the start's
+  remeshing, which projects, moves it off by as much as in the serial run: at most 1.5 times the
+  serial's), an integer label only takes values it had (never blended), texture coordinates stay
+  finite.
+
+Usage: mpirun -np N pvbatch --symmetric TestParallelRemeshing.py SCENE [SCENE ...]"""
+import os
+import sys
+import tempfile
+
+import numpy as np
+from paraview.modules.vtkPVVTKExtensionsIOCore import vtkPVDReader
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import VTK_INT
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
+from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkFlyingEdges3D
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+
+import parallel_utils as pu
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'Python'))
+from tracking_test_utils import Messages  # noqa: E402
+from surfacetracking import vtkSurfaceTracker, vtkSurfaceMeshMeasures
+
+controller = vtkMultiProcessController.GetGlobalController()
+assert controller is not None and controller.IsA('vtkMPIController'), 'needs pvbatch under MPI'
+rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+base = os.environ.get('SURFACETRACKING_TEST_OUTPUT', tempfile.gettempdir())
+TAG = 4712
+COEFFICIENTS = np.array([0.7, -0.3, 0.2])
+failures = []
+
+
+def painted_surface(field, t0):
+    """The contour of the first frame with a linear function of the position (float), a label
+    (int, the sign of x - centre) and texture coordinates."""
+    field.UpdateTimeStep(t0)
+    contour = vtkFlyingEdges3D()
+    contour.SetInputData(field.GetOutputDataObject(0))
+    contour.SetValue(0, vtkSurfaceTracker().GetIsoValue())
+    contour.ComputeNormalsOff()
+    contour.ComputeScalarsOff()
+    contour.Update()
+    surface = vtkPolyData()
+    surface.DeepCopy(contour.GetOutput())
+    X = vtk_to_numpy(surface.GetPoints().GetData()).astype(float)
+    linear = numpy_to_vtk(X @ COEFFICIENTS, deep=1)
+    linear.SetName('linear')
+    surface.GetPointData().AddArray(linear)
+    label = numpy_to_vtk((X[:, 0] > X[:, 0].mean()).astype(np.int32) * 5 + 1, deep=1,
+                         array_type=VTK_INT)
+    label.SetName('label')
+    surface.GetPointData().AddArray(label)
+    uv = numpy_to_vtk(X[:, :2] - X[:, :2].min(axis=0), deep=1)
+    uv.SetName('uv')
+    surface.GetPointData().SetTCoords(uv)
+    return surface
+
+
+def tracker_on(field, surface):
+    tracker = vtkSurfaceTracker()
+    tracker.SetInputConnection(field.GetOutputPort())
+    if surface is not None:
+        tracker.SetSurfaceData(surface)
+    tracker.SetRemeshing(True)
+    return tracker
+
+
+def array(mesh, name):
+    return vtk_to_numpy(mesh.GetPointData().GetArray(name))
+
+
+def min_angle_p1(mesh):
+    quality = [0.0] * 5  # min angle, its 1st percentile, edge p1, median, p99
+    vtkSurfaceMeshMeasures.MeasureQuality(mesh, quality)
+    return quality[1]
+
+
+def check(name, whole, reference, surface, spacing):
+    """Failures of the appended pieces against the serial reference."""
+    problems = []
+    keep = pu.owned_points(whole)
+    ids = array(whole, 'TrackedPointId')
+    owned_ids = ids[keep]
+    if len(np.unique(owned_ids)) != len(owned_ids):
+        problems.append('%d owned points share a TrackedPointId'
+                        % (len(owned_ids) - len(np.unique(owned_ids))))
+    owned_set = set(owned_ids.tolist())
+    cells = vtk_to_numpy(whole.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    tri = ids[cells]
+    if not set(tri.ravel().tolist()) <= owned_set:
+        problems.append('a triangle uses a point no rank owns')
+    tri_sorted = np.sort(tri, axis=1)
+    if len(np.unique(tri_sorted, axis=0)) != len(tri_sorted):
+        problems.append('%d triangles output twice'
+                        % (len(tri_sorted) - len(np.unique(tri_sorted, axis=0))))
+    edges = np.sort(np.concatenate([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]]), axis=1)
+    _, uses = np.unique(edges, axis=0, return_counts=True)
+    if (uses > 2).any():
+        problems.append('%d edges with more than two triangles' % (uses > 2).sum())
+    if name != pu.FLUID and (uses == 1).any():
+        problems.append('%d border edges in a closed mesh' % (uses == 1).sum())
+    n, m = len(keep), reference.GetNumberOfPoints()
+    if abs(n - m) > 0.2 * m:
+        problems.append('%d points, serial %d' % (n, m))
+    # Components over the triangles by id (ghost copies joined to their owners).
+    parent = {i: i for i in owned_set}
+
+    def find(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+    for a, b, c in tri:
+        for u, v in ((a, b), (b, c)):
+            ru, rv = find(u), find(v)
+            if ru != rv:
+                parent[ru] = rv
+    count = len({find(i) for i in owned_set})
+    serial_count = vtkSurfaceMeshMeasures.CountComponents(reference)
+    if count != serial_count:
+        problems.append('%d components, serial %d' % (count, serial_count))
+    # Each triangle is output once (by the owner of its lowest id), so the appended pieces'
+    # angles are the distributed mesh's.
+    angle, serial_angle = min_angle_p1(whole), min_angle_p1(reference)
+    if not angle >= serial_angle - 5.0:
+        problems.append('min-angle 1st percentile %.2f, serial %.2f' % (angle, serial_angle))
+    d = np.abs(np.nan_to_num(array(whole, 'SurfaceDistance')[keep], nan=0.0)).max()
+    ds = np.abs(np.nan_to_num(array(reference, 'SurfaceDistance'), nan=0.0)).max()
+    if not d <= 1.5 * ds + 0.01 * spacing:
+        problems.append('largest |SurfaceDistance| %g, serial %g' % (d, ds))
+    fd = whole.GetFieldData()
+    changed = sum(int(vtk_to_numpy(fd.GetArray(a)).sum()) if fd.GetArray(a) else 0
+                  for a in ('RemeshSplits', 'RemeshCollapses', 'RemeshFlips'))
+    if changed == 0:
+        problems.append('nothing remeshed')
+    summary = ('%d points (serial %d), %d components, min-angle p1 %.1f (serial %.1f), '
+               '|SurfaceDistance| %.3g (serial %.3g), %d operations'
+               % (n, m, count, angle, serial_angle, d, ds, changed))
+    if surface is None:
+        return problems, summary
+    X = vtk_to_numpy(whole.GetPoints().GetData()).astype(float)[keep]
+    D = array(whole, 'Displacement')[keep]
+    linear = array(whole, 'linear')[keep]
+    err = np.abs(linear - (X - D) @ COEFFICIENTS).max()
+    Xs = vtk_to_numpy(reference.GetPoints().GetData()).astype(float)
+    serial_err = np.abs(array(reference, 'linear') -
+                        (Xs - array(reference, 'Displacement')) @ COEFFICIENTS).max()
+    if not err <= 1.5 * serial_err + 1e-12:
+        problems.append('the linear array is off its input position by %g, serial %g'
+                        % (err, serial_err))
+    labels = set(np.unique(array(whole, 'label')[keep]).tolist())
+    if not labels <= {1, 6}:
+        problems.append('labels blended: %s' % sorted(labels))
+    uv = whole.GetPointData().GetTCoords()
+    if uv is None or not np.isfinite(vtk_to_numpy(uv)[keep]).all():
+        problems.append('texture coordinates missing or not finite')
+    return problems, summary
+
+
+def run(name, field, surface, times, spacing):
+    tracker = tracker_on(field, surface)
+    messages = Messages(tracker)
+    tracker.UpdateTimeStep(times[-1], rank, ranks, 0)
+    if not tracker.GetDistributed():
+        failures.append('%s: rank %d did not track distributed' % (name, rank))
+    if messages.warnings or messages.errors:
+        failures.append('%s: rank %d said %s' % (name, rank, messages.warnings + messages.errors))
+    piece = vtkPolyData()
+    piece.DeepCopy(tracker.GetOutput())
+    if rank != 0:
+        controller.Send(piece, 0, TAG)
+        return
+    append = vtkAppendPolyData()
+    append.AddInputData(piece)
+    sizes = [piece.GetNumberOfPoints()]
+    for source in range(1, ranks):
+        other = vtkPolyData()
+        controller.Receive(other, source, TAG)
+        sizes.append(other.GetNumberOfPoints())
+        append.AddInputData(other)
+    append.Update()
+    whole = append.GetOutput()
+    serial = tracker_on(field, surface)
+    serial.UpdateTimeStep(times[-1])
+    problems, summary = check(name, whole, serial.GetOutput(), surface, spacing)
+    print('%s, remeshing, %s, %d ranks, pieces of %s points: %s: %s'
+          % (name, 'contoured start' if surface is None else 'painted surface', ranks,
+             '+'.join(map(str, sizes)), summary,
+             'FAILED: ' + '; '.join(problems) if problems else 'invariants hold'))
+    failures.extend('%s: %s' % (name, p) for p in problems)
+
+
+for name in sys.argv[1:]:
+    folder = os.path.join(base, 'parallel-remeshing-%s-np%d' % (name, ranks))
+    if rank == 0 and name != pu.FLUID:
+        pu.write_series(name, folder)
+    controller.Barrier()
+    pvd = pu.fluid_series() if name == pu.FLUID else os.path.join(folder, 'field.pvd')
+    reader = vtkPVDReader()
+    reader.SetFileName(pvd)
+    reader.UpdateInformation()
+    times = list(reader.GetOutputInformation(0).Get(SDDP.TIME_STEPS()))
+    field = pu.field_of(reader, pvd)
+    field.UpdateTimeStep(times[0])
+    image = field.GetOutputDataObject(0)
+    spacing = float(np.mean(image.GetSpacing()))
+    # The painted Surface input, and for the rotation also the contoured start (no Surface).
+    for surface in (painted_surface(field, times[0]),) + ((None,) if name == 'rotation' else ()):
+        run(name, field, surface, times, spacing)
+
+sys.stdout.flush()
+if failures:
+    raise SystemExit('FAILED:\n  ' + '\n  '.join(failures))
+if rank == 0:
+    print('passed')
