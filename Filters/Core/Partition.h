@@ -217,8 +217,9 @@ public:
   /// Moves every owned vertex whose position left this box to its owner, with its state,
   /// connectivity and triangles, then rebuilds the ghosts. Returns the number of vertices
   /// that had to move to a process that is not a neighbour (the same on every process; those
-  /// stay where they are).
-  long long Migrate(TrackerState& state);
+  /// stay where they are). `destinations` (per local vertex, or empty): a process (a neighbour)
+  /// an owned vertex moves to whatever its position, or -1 (by its position).
+  long long Migrate(TrackerState& state, const std::vector<int>& destinations = {});
 
 private:
   // Local vertex arrays remapped from the old local order to newIds (sorted).

@@ -38,7 +38,7 @@ struct Migrant
 };
 }
 
-long long PartitionedMesh::Migrate(TrackerState& state)
+long long PartitionedMesh::Migrate(TrackerState& state, const std::vector<int>& destinations)
 {
   std::optional<PhaseTimer> timer;
   if (this->Times)
@@ -53,11 +53,18 @@ long long PartitionedMesh::Migrate(TrackerState& state)
   long long stuck = 0, moving = 0;
   for (size_t i = 0; i < this->Gid.size(); ++i)
   {
-    if (!this->Own[i] || !state.X[i].allFinite() || this->D.Owns(me, state.X[i]))
+    const int forced = i < destinations.size() ? destinations[i] : -1;
+    if (!this->Own[i] || !state.X[i].allFinite() ||
+      (forced < 0 ? this->D.Owns(me, state.X[i]) : forced == me))
     {
       continue;
     }
-    const int dest = this->D.OwnerAmong(state.X[i], this->Neighbours);
+    const int dest = forced >= 0
+      ? (std::find(this->Neighbours.begin(), this->Neighbours.end(), forced) !=
+            this->Neighbours.end()
+            ? forced
+            : -1)
+      : this->D.OwnerAmong(state.X[i], this->Neighbours);
     if (dest < 0)
     {
       ++stuck;

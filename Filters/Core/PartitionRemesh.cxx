@@ -64,15 +64,93 @@ Vec3 Vec3At(const std::vector<double>& values, size_t i, size_t stride = 3, size
   const double* p = values.data() + i * stride + offset;
   return Vec3(p[0], p[1], p[2]);
 }
+
+// The pairs of processes whose boxes touch (a face, an edge or a corner), in rounds in which
+// each process is in one pair at most (greedy, in the order of the pairs: every process computes
+// the same rounds).
+std::vector<std::vector<std::array<int, 2>>> PairRounds(const Decomposition& boxes)
+{
+  std::vector<std::vector<std::array<int, 2>>> rounds;
+  std::vector<std::vector<char>> busy;
+  const int p = static_cast<int>(boxes.boxes.size());
+  for (int a = 0; a < p; ++a)
+  {
+    for (int b : boxes.Neighbours(a, 0))
+    {
+      if (b < a)
+      {
+        continue;
+      }
+      size_t r = 0;
+      while (r < rounds.size() && (busy[r][a] || busy[r][b]))
+      {
+        ++r;
+      }
+      if (r == rounds.size())
+      {
+        rounds.emplace_back();
+        busy.emplace_back(p, 0);
+      }
+      rounds[r].push_back({ a, b });
+      busy[r][a] = busy[r][b] = 1;
+    }
+  }
+  return rounds;
+}
 }
 
 void PartitionTracker::RemeshMesh(const GridField& field, int iterations, Relaxation relaxation,
   bool start, const ParallelFor& parallelFor)
 {
+  // Each process's part with its boundary locked; then, pair by pair of touching boxes, the
+  // strip along their common boundary: the upper process's vertices within a strip width of the
+  // lower's box move to the lower, which remeshes them with its own boundary locked further out,
+  // and the migration by position at the end of the pass gives back those that lie in the upper's
+  // box (docs/PARALLEL.md).
+  this->Change = MeshChanges();
+  this->RemeshPass(field, iterations, relaxation, start, parallelFor, nullptr);
+  const Decomposition& boxes = this->P->Boxes();
+  const int me = this->P->Comm().Rank();
+  const double cell = boxes.spacing.minCoeff();
+  const double strip = 4.0 * std::max(this->T.TargetLength(field), cell);
+  for (const auto& round : PairRounds(boxes))
+  {
+    std::vector<int> destinations(this->P->Ids().size(), -1);
+    for (const auto& pair : round)
+    {
+      if (pair[1] != me)
+      {
+        continue;
+      }
+      const std::vector<Vec3>& X = this->T.Points();
+      for (size_t i = 0; i < destinations.size(); ++i)
+      {
+        if (this->P->Owned()[i] && X[i].allFinite() && boxes.Distance(pair[0], X[i]) <= strip)
+        {
+          destinations[i] = pair[0];
+        }
+      }
+    }
+    this->RemeshPass(field, iterations, relaxation, start, parallelFor, &destinations);
+  }
+}
+
+void PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxation relaxation,
+  bool start, const ParallelFor& parallelFor, const std::vector<int>* destinations)
+{
   PartitionedMesh& part = *this->P;
   Communicator& comm = part.Comm();
   TrackerState s;
   this->T.ExportState(s);
+  if (destinations) // on every process (collective), also one without vertices
+  {
+    s.Carried = std::move(this->Carried);
+    s.CarriedWidth = this->Width;
+    this->Stuck += part.Migrate(s, *destinations);
+    part.Sync({ Entries(s.X), Entries(s.V), Entries(s.Res), Entries(s.Det), Entries(s.FairDisp),
+      Entries(s.Stat), { s.Carried.data(), static_cast<size_t>(this->Width) * sizeof(double) } });
+    this->Carried = std::move(s.Carried);
+  }
   const size_t n = part.Ids().size();
   const size_t width = static_cast<size_t>(this->Width);
 
@@ -137,22 +215,16 @@ void PartitionTracker::RemeshMesh(const GridField& field, int iterations, Relaxa
   options.iterations = iterations;
   options.relaxation = relaxation;
   options.flipLockedEdges = false;
-  if (start)
-  {
-    // A process's part may grow to the whole mesh's cap (the surface can flow into one box).
-    this->Cap = 8 * static_cast<std::size_t>(std::max(1LL, comm.Sum(this->OwnedCount())));
-  }
   options.maxVertices = this->Cap;
   const RemeshCounts counts = Remesh(m,
     options, LevelSetSurface(field, this->Opt.iso, StepLimits(field, this->Opt.projection.iterations)),
     parallelFor);
   const std::vector<long long> sums = comm.SumEach({ counts.splits, counts.collapses, counts.flips,
     counts.cappedSplits, counts.error.empty() ? 0 : 1 });
-  this->Change = MeshChanges();
-  this->Change.splits = static_cast<long>(sums[0]);
-  this->Change.collapses = static_cast<long>(sums[1]);
-  this->Change.flips = static_cast<long>(sums[2]);
-  this->Change.cappedSplits = static_cast<long>(sums[3]);
+  this->Change.splits += static_cast<long>(sums[0]);
+  this->Change.collapses += static_cast<long>(sums[1]);
+  this->Change.flips += static_cast<long>(sums[2]);
+  this->Change.cappedSplits += static_cast<long>(sums[3]);
   this->Refused += sums[4];
   this->Changed = true;
   // The next fresh ids lie above every process's.

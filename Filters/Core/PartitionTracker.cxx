@@ -276,6 +276,8 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
       top = std::max(top, v);
     }
     this->IdBase = top + 1;
+    // A process's part may grow to the whole mesh's cap (the surface can flow into one box).
+    this->Cap = 8 * static_cast<std::size_t>(std::max(1LL, comm.Sum(this->OwnedCount())));
     this->RemeshMesh(field, options.remeshing.initialIterations, Relaxation::All, true, parallelFor);
   }
   return true;

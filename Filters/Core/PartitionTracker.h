@@ -87,9 +87,11 @@ public:
   long long RemeshRefused() const { return this->Refused; }
 
   /// Remeshes this process's part (Remesh.h, with the tracker's options) where nothing another
-  /// process holds can change: the ghosts and the owned vertices within two rings of one are
-  /// locked (never moved, collapsed away or on a split or flipped edge; docs/PARALLEL.md), and a
-  /// vertex stopped outside the grid as in a serial run. New vertices take ids of this
+  /// process holds can change: the ghosts and the owned vertices next to one are locked (never
+  /// moved, collapsed away or on a split or flipped edge; docs/PARALLEL.md), and a vertex
+  /// stopped outside the grid as in a serial run. Then the strips along the boundaries, pair by
+  /// pair of touching boxes (in rounds: each process in one pair per round), by the lower
+  /// process after the upper's vertices in the strip moved to it. New vertices take ids of this
   /// process's own residue (above every id given so far, in steps of the process count); the
   /// connectivity is then derived again as at the start, the rest lengths from the carried rest
   /// positions as a serial run's after a change. `start`: the start's remeshing (the remeshed
@@ -98,6 +100,10 @@ public:
     const ParallelFor& parallelFor);
 
 private:
+  // One pass of RemeshMesh, after moving the owned vertices that have a destination there
+  // (destinations: per local vertex, as Migrate's; null: no move, on every process).
+  void RemeshPass(const GridField& field, int iterations, Relaxation relaxation, bool start,
+    const ParallelFor& parallelFor, const std::vector<int>* destinations);
   // The start's pieces.
   void BuildRings(TrackerState& state);
   void BuildNeighbourhoods(TrackerState& state, const NeighbourSearch& search, double radius);

@@ -1,20 +1,22 @@
 """Distributed remeshing under MPI (mpirun -np N pvbatch --symmetric): on each rank a
 vtkSurfaceTracker with Remeshing on (band flow, the default method) asks for its piece; rank 0
-appends the pieces and checks them against a serial run of its own. Remeshing near a piece
-boundary runs in another order than in serial (the boundary strips are locked, docs/PARALLEL.md),
-so the result is not the serial one to the bit; the test checks what must hold regardless:
+appends the pieces and checks them against a serial run of its own. Remeshing runs in another
+order than in serial (each process first remeshes its part with its boundary locked, then the
+strips along the boundaries are remeshed pair by pair of processes; docs/PARALLEL.md), so the
+result is not the serial one to the bit; the test checks what must hold regardless:
 
 - every rank tracked distributed, without a warning or an error, and remeshed (splits, collapses
   or flips counted in the field data);
 - nothing duplicated or lost: the owned points' TrackedPointId values are unique over the ranks,
   every triangle's corners are owned points of some rank, no edge has more than two triangles,
   and the closed scenes' meshes are closed;
-- the connected components as the serial run's, the vertex count within 20 % of it (the locked
-  strips are not refined: measured 1716 against 2056 on the fluid at 3 ranks, within 4 % on the
-  others);
+- the connected components as the serial run's, the vertex count within 20 % of it (measured:
+  within 4 % on the rotation and translation, 1783 and 1794 against 2056 on the SPH scene at 2
+  and 3 ranks);
 - triangle quality and distance to the surface near the serial run's (min-angle 1st percentile
-  at most 5 degrees lower: measured 36.2-38.9 against 40.0-40.1 on the rotation and translation;
-  the largest |SurfaceDistance| at most 1.5 times the serial's plus a hundredth of a cell);
+  at most 2 degrees lower: measured 39.0-42.5 against 40.0-40.1 on the rotation and translation,
+  26.5 and 30.3 against 0.7 on the SPH scene; the largest |SurfaceDistance| at most 1.5 times the
+  serial's plus a hundredth of a cell);
 - the carried arrays: a linear function of the input position painted on the surface stays that
   function of each vertex's carried input position (splits interpolate both alike; the start's
   remeshing, which projects, moves it off by as much as in the serial run: at most 1.5 times the
@@ -141,7 +143,7 @@ def check(name, whole, reference, surface, spacing):
     # Each triangle is output once (by the owner of its lowest id), so the appended pieces'
     # angles are the distributed mesh's.
     angle, serial_angle = min_angle_p1(whole), min_angle_p1(reference)
-    if not angle >= serial_angle - 5.0:
+    if not angle >= serial_angle - 2.0:
         problems.append('min-angle 1st percentile %.2f, serial %.2f' % (angle, serial_angle))
     d = np.abs(np.nan_to_num(array(whole, 'SurfaceDistance')[keep], nan=0.0)).max()
     ds = np.abs(np.nan_to_num(array(reference, 'SurfaceDistance'), nan=0.0)).max()
