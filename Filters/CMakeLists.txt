@@ -12,6 +12,7 @@ add_library(SurfaceTrackingCore OBJECT
   Core/Partition.cxx
   Core/PartitionBoxes.cxx
   Core/PartitionMigrate.cxx
+  Core/PartitionOutput.cxx
   Core/PartitionRemesh.cxx
   Core/PartitionTracker.cxx
   Core/Projection.cxx

@@ -243,10 +243,7 @@ int vtkSurfaceTracker::RequestUpdateExtent(
     in.Piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
       ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
       : 0;
-    // Topology change is not distributed: those runs gather.
-    in.Controller = this->NotDistributed()
-      ? nullptr
-      : surftrack::adapter::PieceController(in.Piece, in.NumberOfPieces);
+    in.Controller = surftrack::adapter::PieceController(in.Piece, in.NumberOfPieces);
     if (static_cast<bool>(in.Controller) != static_cast<bool>(in.Run))
     {
       this->CachedIndex = -1; // distributed and not keep different states
@@ -436,9 +433,6 @@ int vtkSurfaceTracker::RequestData(
     // Said once per tracking run and number of pieces.
     vtkWarningMacro(<< "the output is asked for in " << in.NumberOfPieces
                     << " pieces, and distributed tracking does not support this configuration"
-                    << (this->NotDistributed()
-                           ? " (topology change is not distributed)"
-                           : "")
                     << ": piece 0 reads the whole field and tracks the whole mesh, the other "
                        "pieces are empty (docs/PARALLEL.md)");
     in.WarnedPieces = in.NumberOfPieces;

@@ -72,6 +72,7 @@ public:
   {
     this->Misses = std::move(counter);
   }
+  const std::shared_ptr<std::atomic<long long>>& MissCounter() const { return this->Misses; }
   const Vec3& Origin() const { return this->Org; }
   const Vec3& Spacing() const { return this->Spc; }
   const std::vector<double>& Values() const { return this->Data; }

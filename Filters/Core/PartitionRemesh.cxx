@@ -65,78 +65,87 @@ Vec3 Vec3At(const std::vector<double>& values, size_t i, size_t stride = 3, size
   return Vec3(p[0], p[1], p[2]);
 }
 
-// The pairs of processes whose boxes touch (a face, an edge or a corner), in rounds in which
-// each process is in one pair at most (greedy, in the order of the pairs: every process computes
-// the same rounds).
-std::vector<std::vector<std::array<int, 2>>> PairRounds(const Decomposition& boxes)
+// The processes in rounds: a greedy colouring of the processes whose boxes touch (a face, an
+// edge or a corner), in rank order, so that no two of a round touch (every process computes the
+// same rounds).
+std::vector<std::vector<int>> CentreRounds(const Decomposition& boxes)
 {
-  std::vector<std::vector<std::array<int, 2>>> rounds;
-  std::vector<std::vector<char>> busy;
   const int p = static_cast<int>(boxes.boxes.size());
+  std::vector<int> colour(p, -1);
+  std::vector<std::vector<int>> rounds;
   for (int a = 0; a < p; ++a)
   {
+    std::vector<char> used(p + 1, 0);
     for (int b : boxes.Neighbours(a, 0))
     {
-      if (b < a)
+      if (colour[b] >= 0)
       {
-        continue;
+        used[colour[b]] = 1;
       }
-      size_t r = 0;
-      while (r < rounds.size() && (busy[r][a] || busy[r][b]))
-      {
-        ++r;
-      }
-      if (r == rounds.size())
-      {
-        rounds.emplace_back();
-        busy.emplace_back(p, 0);
-      }
-      rounds[r].push_back({ a, b });
-      busy[r][a] = busy[r][b] = 1;
     }
+    int c = 0;
+    while (used[c])
+    {
+      ++c;
+    }
+    colour[a] = c;
+    if (c >= static_cast<int>(rounds.size()))
+    {
+      rounds.resize(c + 1);
+    }
+    rounds[c].push_back(a);
   }
   return rounds;
 }
 }
 
 void PartitionTracker::RemeshMesh(const GridField& field, int iterations, Relaxation relaxation,
-  bool start, const ParallelFor& parallelFor)
+  bool start, bool topology, bool remesh, const ParallelFor& parallelFor)
 {
-  // Each process's part with its boundary locked; then, pair by pair of touching boxes, the
-  // strip along their common boundary: the upper process's vertices within a strip width of the
-  // lower's box move to the lower, which remeshes them with its own boundary locked further out,
-  // and the migration by position at the end of the pass gives back those that lie in the upper's
-  // box (docs/PARALLEL.md).
+  // Each process's part with its boundary locked; then, round by round, the strips around the
+  // round's processes (the centres: no two touch): the neighbours' vertices within a strip width
+  // of a centre's box move to it, which remeshes them with its own boundary locked further out,
+  // and the migration by position at the end of the pass gives them back (docs/PARALLEL.md).
   this->Change = MeshChanges();
-  this->RemeshPass(field, iterations, relaxation, start, parallelFor, nullptr);
+  if (!this->RemeshPass(
+        field, iterations, relaxation, start, topology, remesh, parallelFor, nullptr, 0))
+  {
+    return; // nothing changed anywhere: no strips to do either
+  }
   const Decomposition& boxes = this->P->Boxes();
   const int me = this->P->Comm().Rank();
   const double cell = boxes.spacing.minCoeff();
-  const double strip = 4.0 * std::max(this->T.TargetLength(field), cell);
-  for (const auto& round : PairRounds(boxes))
+  // The strip: 4 L for remeshing; for topology change two blocks (a region's reach across a
+  // boundary, within the 16 ghost levels with a stencil to spare).
+  const double strip = std::max(4.0 * std::max(this->T.TargetLength(field), cell),
+    topology ? 2.0 * TopologyOptions().blockSize * cell : 0.0);
+  const int extend = static_cast<int>(std::floor(strip / cell));
+  const std::vector<std::vector<int>> rounds = CentreRounds(boxes);
+  for (size_t r = 0; rounds.size() > 1 && r < rounds.size(); ++r)
   {
+    const std::vector<int>& centres = rounds[r];
     std::vector<int> destinations(this->P->Ids().size(), -1);
-    for (const auto& pair : round)
+    const std::vector<Vec3>& X = this->T.Points();
+    const bool centre = std::find(centres.begin(), centres.end(), me) != centres.end();
+    for (size_t i = 0; i < destinations.size() && !centre; ++i)
     {
-      if (pair[1] != me)
+      for (int c : centres) // in rank order: the lowest centre within reach
       {
-        continue;
-      }
-      const std::vector<Vec3>& X = this->T.Points();
-      for (size_t i = 0; i < destinations.size(); ++i)
-      {
-        if (this->P->Owned()[i] && X[i].allFinite() && boxes.Distance(pair[0], X[i]) <= strip)
+        if (this->P->Owned()[i] && X[i].allFinite() && boxes.Distance(c, X[i]) <= strip)
         {
-          destinations[i] = pair[0];
+          destinations[i] = c;
+          break;
         }
       }
     }
-    this->RemeshPass(field, iterations, relaxation, start, parallelFor, &destinations);
+    this->RemeshPass(field, iterations, relaxation, start, topology, true, parallelFor,
+      &destinations, centre ? extend : -1);
   }
 }
 
-void PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxation relaxation,
-  bool start, const ParallelFor& parallelFor, const std::vector<int>* destinations)
+bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxation relaxation,
+  bool start, bool topology, bool remesh, const ParallelFor& parallelFor,
+  const std::vector<int>* destinations, int extend)
 {
   PartitionedMesh& part = *this->P;
   Communicator& comm = part.Comm();
@@ -210,15 +219,99 @@ void PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
   m.pointChannels.push_back(std::move(status));
   m.cellChannels.push_back({ "input cell", 1, ChannelMode::Parent, std::move(cells) });
 
+  // Topology change first, as in serial, where this process may (TopologyOptions' part).
+  long long events = 0;
+  std::vector<char> active;
+  if (topology)
+  {
+    const size_t moving = static_cast<size_t>(std::count_if(s.Stat.begin(), s.Stat.end(),
+      [](VertexStatus v) { return v == VertexStatus::Tracked || v == VertexStatus::Undetermined; }));
+    const std::vector<long long> counts = comm.SumEach(
+      { static_cast<long long>(moving), static_cast<long long>(this->OwnedCount()) });
+    // (moving counts ghosts too: near enough for "most vertices stopped", as in serial)
+    if (2 * counts[0] >= counts[1])
+    {
+      TopologyOptions t;
+      t.iso = this->Opt.iso;
+      const double h = field.MeanSpacing();
+      t.coverage =
+        std::max({ 2.0, this->T.TargetLength(field) / h + 1.0, 1.5 * this->StartEdge / h });
+      const auto& box = part.Boxes().boxes[comm.Rank()];
+      const auto& wb = field.WindowBegin();
+      const auto& wd = field.WindowDimensions();
+      // Scan this box (a centre of a strip round: and the strip around it), and replace only
+      // regions whose contour's box lies there too, and in the window 3 points (a stencil) in:
+      // so no two processes put a contour in the same place.
+      for (int a = 0; a < 3; ++a)
+      {
+        const int dims = part.Boxes().dims[a];
+        t.scan[2 * a] = std::max(wb[a], box[2 * a] - extend);
+        t.scan[2 * a + 1] = std::min(wb[a] + wd[a] - 1, box[2 * a + 1] + extend);
+        t.allowed[2 * a] = std::max(t.scan[2 * a], wb[a] == 0 ? 0 : wb[a] + 3);
+        t.allowed[2 * a + 1] =
+          std::min(t.scan[2 * a + 1], wb[a] + wd[a] == dims ? dims - 1 : wb[a] + wd[a] - 1 - 3);
+      }
+      t.fallback = false;
+      const std::int64_t firstNew = m.nextId;
+      const TopologyResult r = extend >= 0
+        ? ChangeTopology(m, field, t, this->Contour, this->Search, parallelFor)
+        : TopologyResult();
+      if (r.Changed())
+      {
+        events = r.regions;
+        active = r.active;
+        Channel& st = m.pointChannels[this->Layout.size() + 5];
+        for (size_t i = 0; i < m.ids.size(); ++i)
+        {
+          if (m.ids[i] >= firstNew)
+          {
+            st.values[i] = static_cast<double>(VertexStatus::Tracked); // on the field's contour
+          }
+        }
+      }
+      const std::vector<long long> found =
+        comm.SumEach({ r.regions, r.offSurface, r.uncovered, r.skipped });
+      this->Change.topologyEvents += static_cast<long>(found[0]);
+      this->Change.detections[0] += static_cast<long>(found[1]);
+      this->Change.detections[1] += static_cast<long>(found[2]);
+      this->Skipped += found[3];
+    }
+  }
+  const bool changedTopology = comm.Sum(events) > 0;
+  if (!changedTopology && !remesh && !start && !destinations)
+  {
+    // Nothing to do anywhere: the state back as it was.
+    s.X = std::move(m.points);
+    const size_t tracker = this->Layout.size();
+    s.Res = std::move(m.pointChannels[tracker + 2].values);
+    s.Det = std::move(m.pointChannels[tracker + 3].values);
+    s.FairDisp = std::move(m.pointChannels[tracker + 4].values);
+    this->T.ImportState(
+      std::move(s), part.LocalTriangles(), this->Opt, this->Length, part.MakeDistribution());
+    return false;
+  }
+
   RemeshOptions options;
   options.targetEdgeLength = this->T.TargetLength(field);
-  options.iterations = iterations;
+  options.iterations = events > 0 || changedTopology ? this->Opt.remeshing.initialIterations
+                                                     : iterations;
   options.relaxation = relaxation;
   options.flipLockedEdges = false;
   options.maxVertices = this->Cap;
+  m.active = std::move(active);
+  // A projection the window cannot serve (a long edge's midpoint far off, a vertex that moved
+  // out during the step) is refused, as one that finds no surface: counted apart, not as the
+  // step's misses (which say that vertices stopped).
+  const auto& misses = field.MissCounter();
+  const long long missesBefore = misses ? misses->load() : 0;
   const RemeshCounts counts = Remesh(m,
     options, LevelSetSurface(field, this->Opt.iso, StepLimits(field, this->Opt.projection.iterations)),
     parallelFor);
+  if (misses)
+  {
+    this->WindowRefusals += misses->load() - missesBefore;
+    misses->store(missesBefore);
+  }
   const std::vector<long long> sums = comm.SumEach({ counts.splits, counts.collapses, counts.flips,
     counts.cappedSplits, counts.error.empty() ? 0 : 1 });
   this->Change.splits += static_cast<long>(sums[0]);
@@ -350,5 +443,6 @@ void PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
   this->Carried = std::move(o.Carried);
   this->T.ImportState(
     std::move(o), part.LocalTriangles(), this->Opt, this->Length, part.MakeDistribution());
+  return true;
 }
 }

@@ -1,5 +1,6 @@
 #include "PartitionTracker.h"
 
+#include "MeshQuality.h"
 #include "SurfaceRecovery.h"
 
 #include <algorithm>
@@ -133,7 +134,8 @@ long long PartitionTracker::OwnedCount() const
 }
 
 bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOptions& options,
-  int ghostCells, const ParallelFor& parallelFor, const NeighbourSearch& search)
+  int ghostCells, const ParallelFor& parallelFor, const NeighbourSearch& search,
+  const RegionContour& contour)
 {
   this->Opt = options;
   this->Stuck = 0;
@@ -144,9 +146,11 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
   this->Refused = 0;
   // Remeshing carries the rest positions and the given arrays with the vertices.
   const bool remeshing = options.remeshing.enabled;
+  const bool changing = remeshing || options.remeshing.topologyChange;
+  this->Contour = contour;
   this->Layout.clear();
   this->Width = 0;
-  if (remeshing)
+  if (changing)
   {
     this->Layout.push_back({ "rest position", 3, ChannelMode::Linear, {} });
     for (const Channel& c : mesh.channels)
@@ -184,9 +188,9 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
     {
       ids.push_back(mesh.ids[k]);
       points.push_back(x);
-      if (remeshing)
+      if (changing)
       {
-        carried.insert(carried.end(), 3, 0.0); // the rest position, once remeshed
+        carried.insert(carried.end(), 3, 0.0); // the rest position, set below
         for (const Channel& c : mesh.channels)
         {
           const size_t m = static_cast<size_t>(c.components);
@@ -263,10 +267,19 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
     ++this->Stuck;
   }
   part.Sync({ Entries(s.X), Entries(s.Stat) });
+  if (changing)
+  {
+    // The projected start is the shape fairing keeps (the remeshed one with remeshing, below).
+    for (size_t i = 0; i < s.X.size(); ++i)
+    {
+      std::copy_n(s.X[i].data(), 3, s.Carried.begin() + i * this->Width);
+    }
+  }
   this->Carried = std::move(s.Carried);
   this->T.ImportState(
     std::move(s), part.LocalTriangles(), options, this->Length, part.MakeDistribution());
-  if (remeshing)
+  this->StartEdge = 0.0;
+  if (changing)
   {
     // Fresh ids above every id of the input (on every process: the whole surface, or the
     // contours' edge keys).
@@ -278,7 +291,14 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
     this->IdBase = top + 1;
     // A process's part may grow to the whole mesh's cap (the surface can flow into one box).
     this->Cap = 8 * static_cast<std::size_t>(std::max(1LL, comm.Sum(this->OwnedCount())));
-    this->RemeshMesh(field, options.remeshing.initialIterations, Relaxation::All, true, parallelFor);
+    if (remeshing)
+    {
+      this->RemeshMesh(field, options.remeshing.initialIterations, Relaxation::All, true, false,
+        true, parallelFor);
+    }
+    // Topology change's coverage reads the start's edge length (this process's median).
+    const double edge = MeasureQuality(this->T.Points(), this->P->LocalTriangles()).edgeMedian;
+    this->StartEdge = std::isfinite(edge) ? edge : 0.0;
   }
   return true;
 }
@@ -574,10 +594,14 @@ void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
     this->T.Step(f0, f1, dt, parallelFor, timings);
   }
   this->Change = MeshChanges();
-  if (this->Opt.remeshing.enabled && this->P->Comm().Sum(this->T.OutOfBand(f1) ? 1 : 0) > 0)
+  const RemeshingOptions& changing = this->Opt.remeshing;
+  const bool outOfBand =
+    changing.enabled && this->P->Comm().Sum(this->T.OutOfBand(f1) ? 1 : 0) > 0;
+  if (outOfBand || (changing.topologyChange && this->Contour))
   {
     PhaseTimer timer(this->Spent, PartitionTimes::Numerics);
-    this->RemeshMesh(f1, this->Opt.remeshing.stepIterations, Relaxation::Touched, false, parallelFor);
+    this->RemeshMesh(f1, changing.stepIterations, Relaxation::Touched, false,
+      changing.topologyChange && this->Contour, outOfBand, parallelFor);
     return;
   }
   TrackerState s;
@@ -594,87 +618,5 @@ void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
   this->Carried = std::move(s.Carried);
   this->T.ImportState(
     std::move(s), this->P->LocalTriangles(), this->Opt, this->Length, this->P->MakeDistribution());
-}
-
-PartitionTracker::Output PartitionTracker::MakeOutput(
-  const GridField& field, const ParallelFor& parallelFor)
-{
-  PhaseTimer timer(this->Spent, PartitionTimes::Output);
-  PartitionedMesh& part = *this->P;
-  Output all;
-  all.ids = part.Ids();
-  all.owned = part.Owned();
-  all.points = this->T.Points();
-  all.input = part.InputPoints();
-  all.velocity = this->T.Velocity();
-  all.residual = this->T.Residual();
-  all.determinacy = this->T.Determinacy();
-  all.fairing = this->T.FairingDisplacement();
-  all.status = this->T.Status();
-  this->T.SurfaceMeasures(field, all.normalSpeed, all.surfaceDistance, parallelFor);
-  std::vector<VertexArray> arrays = { Entries(all.points), Entries(all.input),
-    Entries(all.velocity), Entries(all.residual), Entries(all.determinacy), Entries(all.fairing),
-    Entries(all.status), Entries(all.normalSpeed), Entries(all.surfaceDistance) };
-  const size_t width = static_cast<size_t>(this->Width);
-  all.carried = this->Carried;
-  if (width > 0)
-  {
-    arrays.push_back({ all.carried.data(), width * sizeof(double) });
-  }
-  part.Sync(arrays);
-
-  // The triangles this process outputs, and the vertices they and it own.
-  const size_t n = all.ids.size();
-  std::vector<char> keep(all.owned.begin(), all.owned.end());
-  std::vector<std::array<int, 3>> tris;
-  for (const GlobalTriangle& t : part.Triangles())
-  {
-    const int lowest = part.Local(*std::min_element(t.v.begin(), t.v.end()));
-    if (lowest < 0 || !all.owned[lowest])
-    {
-      continue;
-    }
-    const std::array<int, 3> local = { part.Local(t.v[0]), part.Local(t.v[1]), part.Local(t.v[2]) };
-    if (std::find(local.begin(), local.end(), -1) != local.end())
-    {
-      continue; // a corner no neighbour held (counted in Stranded())
-    }
-    for (int c : local)
-    {
-      keep[c] = 1;
-    }
-    tris.push_back(local);
-    all.cells.push_back(t.cell);
-  }
-  std::vector<int> index(n, -1);
-  Output out;
-  out.width = this->Width;
-  for (size_t i = 0; i < n; ++i)
-  {
-    if (!keep[i])
-    {
-      continue;
-    }
-    index[i] = static_cast<int>(out.ids.size());
-    out.ids.push_back(all.ids[i]);
-    out.owned.push_back(all.owned[i]);
-    out.points.push_back(all.points[i]);
-    out.input.push_back(all.input[i]);
-    out.velocity.push_back(all.velocity[i]);
-    out.residual.push_back(all.residual[i]);
-    out.determinacy.push_back(all.determinacy[i]);
-    out.fairing.push_back(all.fairing[i]);
-    out.normalSpeed.push_back(all.normalSpeed[i]);
-    out.surfaceDistance.push_back(all.surfaceDistance[i]);
-    out.status.push_back(all.status[i]);
-    out.carried.insert(
-      out.carried.end(), all.carried.begin() + i * width, all.carried.begin() + (i + 1) * width);
-  }
-  for (const auto& t : tris)
-  {
-    out.triangles.push_back({ index[t[0]], index[t[1]], index[t[2]] });
-  }
-  out.cells = std::move(all.cells);
-  return out;
 }
 }

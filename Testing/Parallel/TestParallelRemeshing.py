@@ -18,10 +18,12 @@ result is not the serial one to the bit; the test checks what must hold regardle
   26.5 and 30.3 against 0.7 on the SPH scene; the largest |SurfaceDistance| at most 1.5 times the
   serial's plus a hundredth of a cell);
 - the carried arrays: a linear function of the input position painted on the surface stays that
-  function of each vertex's carried input position (splits interpolate both alike; the start's
-  remeshing, which projects, moves it off by as much as in the serial run: at most 1.5 times the
-  serial's), an integer label only takes values it had (never blended), texture coordinates stay
-  finite.
+  function of each vertex's carried input position (splits and topology change's transfer
+  interpolate both alike: the difference is never larger than the start's, whose remeshing
+  projects the points and takes them as the input positions), an integer label only takes
+  values it had (never blended), texture coordinates stay finite;
+- with topology change (the drop falling into the pool, rigid completion), the mesh has the
+  field's components at the end (the serial run's too), and counted topology events.
 
 Usage: mpirun -np N pvbatch --symmetric TestParallelRemeshing.py SCENE [SCENE ...]"""
 import os
@@ -31,7 +33,7 @@ import tempfile
 import numpy as np
 from paraview.modules.vtkPVVTKExtensionsIOCore import vtkPVDReader
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-from vtkmodules.vtkCommonCore import VTK_INT
+from vtkmodules.vtkCommonCore import VTK_INT, vtkDoubleArray
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkFlyingEdges3D
@@ -77,13 +79,40 @@ def painted_surface(field, t0):
     return surface
 
 
-def tracker_on(field, surface):
+def tracker_on(field, surface, topology=False):
     tracker = vtkSurfaceTracker()
     tracker.SetInputConnection(field.GetOutputPort())
     if surface is not None:
         tracker.SetSurfaceData(surface)
     tracker.SetRemeshing(True)
+    tracker.SetTopologyChange(topology)
+    if topology:
+        # Rigid completion: band flow's warps on the falling drop leave the 16 ghost levels at
+        # some steps (a window miss, reported, also without remeshing), which this test is not
+        # about.
+        tracker.SetVelocityMethod(vtkSurfaceTracker.RIGID_COMPLETION)
     return tracker
+
+
+def linear_error(mesh):
+    """The largest difference, over the owned points, between the painted linear array and
+    the same function of the point's carried input position (X - Displacement)."""
+    keep = pu.owned_points(mesh)
+    if len(keep) == 0 or mesh.GetPointData().GetArray('linear') is None:
+        return 0.0
+    X = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)[keep]
+    D = array(mesh, 'Displacement')[keep]
+    return float(np.abs(array(mesh, 'linear')[keep] - (X - D) @ COEFFICIENTS).max())
+
+
+def fresh_components(field, t):
+    """The connected components of the field's own contour at time t."""
+    field.UpdateTimeStep(t)
+    contour = vtkFlyingEdges3D()
+    contour.SetInputData(field.GetOutputDataObject(0))
+    contour.SetValue(0, vtkSurfaceTracker().GetIsoValue())
+    contour.Update()
+    return vtkSurfaceMeshMeasures.CountComponents(contour.GetOutput())
 
 
 def array(mesh, name):
@@ -96,7 +125,7 @@ def min_angle_p1(mesh):
     return quality[1]
 
 
-def check(name, whole, reference, surface, spacing):
+def check(name, whole, reference, surface, spacing, start_error):
     """Failures of the appended pieces against the serial reference."""
     problems = []
     keep = pu.owned_points(whole)
@@ -118,7 +147,7 @@ def check(name, whole, reference, surface, spacing):
     _, uses = np.unique(edges, axis=0, return_counts=True)
     if (uses > 2).any():
         problems.append('%d edges with more than two triangles' % (uses > 2).sum())
-    if name != pu.FLUID and (uses == 1).any():
+    if name not in (pu.FLUID, pu.DROP) and (uses == 1).any():
         problems.append('%d border edges in a closed mesh' % (uses == 1).sum())
     n, m = len(keep), reference.GetNumberOfPoints()
     if abs(n - m) > 0.2 * m:
@@ -159,16 +188,13 @@ def check(name, whole, reference, surface, spacing):
                % (n, m, count, angle, serial_angle, d, ds, changed))
     if surface is None:
         return problems, summary
-    X = vtk_to_numpy(whole.GetPoints().GetData()).astype(float)[keep]
-    D = array(whole, 'Displacement')[keep]
-    linear = array(whole, 'linear')[keep]
-    err = np.abs(linear - (X - D) @ COEFFICIENTS).max()
-    Xs = vtk_to_numpy(reference.GetPoints().GetData()).astype(float)
-    serial_err = np.abs(array(reference, 'linear') -
-                        (Xs - array(reference, 'Displacement')) @ COEFFICIENTS).max()
-    if not err <= 1.5 * serial_err + 1e-12:
-        problems.append('the linear array is off its input position by %g, serial %g'
-                        % (err, serial_err))
+    # Splits and topology change's transfer interpolate the linear array and the input position
+    # alike, so their relation stays what the start left (whose remeshing projects the points
+    # and takes them as the input positions).
+    err = linear_error(whole)
+    if not err <= start_error + 1e-12:
+        problems.append('the linear array is off its input position by %g, at the start %g'
+                        % (err, start_error))
     labels = set(np.unique(array(whole, 'label')[keep]).tolist())
     if not labels <= {1, 6}:
         problems.append('labels blended: %s' % sorted(labels))
@@ -178,9 +204,19 @@ def check(name, whole, reference, surface, spacing):
     return problems, summary
 
 
-def run(name, field, surface, times, spacing):
-    tracker = tracker_on(field, surface)
+def run(name, field, surface, times, spacing, topology=False):
+    tracker = tracker_on(field, surface, topology)
     messages = Messages(tracker)
+    tracker.UpdateTimeStep(times[0], rank, ranks, 0)
+    # The largest error over the ranks at the start (rank 0 gets every rank's).
+    start = [linear_error(tracker.GetOutput())]
+    if rank != 0:
+        controller.Send(numpy_to_vtk(np.array(start), deep=1), 0, TAG + 1)
+    else:
+        for source in range(1, ranks):
+            value = vtkDoubleArray()
+            controller.Receive(value, source, TAG + 1)
+            start.append(float(value.GetValue(0)))
     tracker.UpdateTimeStep(times[-1], rank, ranks, 0)
     if not tracker.GetDistributed():
         failures.append('%s: rank %d did not track distributed' % (name, rank))
@@ -201,11 +237,21 @@ def run(name, field, surface, times, spacing):
         append.AddInputData(other)
     append.Update()
     whole = append.GetOutput()
-    serial = tracker_on(field, surface)
+    serial = tracker_on(field, surface, topology)
     serial.UpdateTimeStep(times[-1])
-    problems, summary = check(name, whole, serial.GetOutput(), surface, spacing)
-    print('%s, remeshing, %s, %d ranks, pieces of %s points: %s: %s'
-          % (name, 'contoured start' if surface is None else 'painted surface', ranks,
+    problems, summary = check(name, whole, serial.GetOutput(), surface, spacing, max(start))
+    if topology:
+        fields = fresh_components(field, times[-1])
+        if vtkSurfaceMeshMeasures.CountComponents(serial.GetOutput()) != fields:
+            problems.append('the serial run has not the field\'s %d components' % fields)
+        fd = whole.GetFieldData()
+        events = int(vtk_to_numpy(fd.GetArray('TopologyEvents')).sum())
+        if events == 0:
+            problems.append('no topology event')
+        summary += ', %d topology events, the field %d components' % (events, fields)
+    print('%s, %s, %s, %d ranks, pieces of %s points: %s: %s'
+          % (name, 'remeshing and topology change' if topology else 'remeshing',
+             'contoured start' if surface is None else 'painted surface', ranks,
              '+'.join(map(str, sizes)), summary,
              'FAILED: ' + '; '.join(problems) if problems else 'invariants hold'))
     failures.extend('%s: %s' % (name, p) for p in problems)
@@ -213,10 +259,10 @@ def run(name, field, surface, times, spacing):
 
 for name in sys.argv[1:]:
     folder = os.path.join(base, 'parallel-remeshing-%s-np%d' % (name, ranks))
-    if rank == 0 and name != pu.FLUID:
+    if rank == 0 and name not in (pu.FLUID, pu.DROP):
         pu.write_series(name, folder)
     controller.Barrier()
-    pvd = pu.fluid_series() if name == pu.FLUID else os.path.join(folder, 'field.pvd')
+    pvd = pu.fluid_series(name) if name in (pu.FLUID, pu.DROP) else os.path.join(folder, 'field.pvd')
     reader = vtkPVDReader()
     reader.SetFileName(pvd)
     reader.UpdateInformation()
@@ -225,9 +271,10 @@ for name in sys.argv[1:]:
     field.UpdateTimeStep(times[0])
     image = field.GetOutputDataObject(0)
     spacing = float(np.mean(image.GetSpacing()))
-    # The painted Surface input, and for the rotation also the contoured start (no Surface).
+    # The painted Surface input, and for the rotation also the contoured start (no Surface);
+    # the drop with topology change as well.
     for surface in (painted_surface(field, times[0]),) + ((None,) if name == 'rotation' else ()):
-        run(name, field, surface, times, spacing)
+        run(name, field, surface, times, spacing, topology=name == pu.DROP)
 
 sys.stdout.flush()
 if failures:

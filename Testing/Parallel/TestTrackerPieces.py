@@ -1,6 +1,6 @@
 """One process, output pieces (as a streaming consumer or a parallel pipeline asks for them): with
 several pieces, piece 0 tracks the whole mesh exactly as the serial run (bitwise) and says so in a
-warning (which names topology change when it is why); the other pieces are empty, with every array (the surface input's and the tracker's);
+warning; the other pieces are empty, with every array (the surface input's and the tracker's);
 asking for another piece leaves piece 0's cache alone; an input that gives only a piece of the
 grid is an error, not a silently wrong mesh."""
 import os
@@ -68,14 +68,17 @@ class TrackerPieces(unittest.TestCase):
         self.assertEqual(len(self.messages.warnings), 1)
         self.assertEqual(self.messages.errors, [])
 
-    def test_topology_change_gathers_and_says_why(self):
+    def test_remeshing_and_topology_change_gather_too(self):
+        # Without a controller of one process per piece, they gather like every method.
         tracker = self.p.tracker
+        tracker.SetRemeshing(True)
         tracker.SetTopologyChange(True)
         tracker.UpdateTimeStep(0.125, 0, 3, 0)
         self.assertGreater(tracker.GetOutput().GetNumberOfPoints(), 500)
+        self.assertFalse(tracker.GetDistributed())
         self.assertEqual(len(self.messages.warnings), 1, self.messages.warnings)
-        self.assertIn('(topology change is not distributed): piece 0 reads the '
-                      'whole field', self.messages.warnings[0])
+        self.assertIn('does not support this configuration: piece 0 reads the whole field',
+                      self.messages.warnings[0])
 
     def test_empty_pieces_have_the_surface_arrays(self):
         self.p.field.UpdateTimeStep(0.0)

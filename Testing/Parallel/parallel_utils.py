@@ -27,10 +27,19 @@ SCENES = {
 # of the plugin's particle test.
 FLUID = 'fluid'
 FLUID_FIELD = dict(DefaultRadius=0.03, Threshold=0.4, SampleSpacing=0.01)
+# A drop falling into a pool (Testing/Data/Fluids/tinydrop, 324 particles, 11 frames; it touches
+# the pool at t = 0.12), with the same field: the scene of topology change (the container is
+# longest along z, so the first piece boundary cuts across z, between the drop and the pool).
+DROP = 'drop'
 
 
-def fluid_series():
-    return os.path.join(os.environ['SURFACETRACKING_DATA'], 'Fluids', 'tiny', 'particles.pvd')
+def fluid_series(name=FLUID):
+    folder = 'tinydrop' if name == DROP else 'tiny'
+    return os.path.join(os.environ['SURFACETRACKING_DATA'], 'Fluids', folder, 'particles.pvd')
+
+
+def particle_series(pvd):
+    return pvd in (fluid_series(FLUID), fluid_series(DROP))
 
 STATUS_NAMES = {0: 'tracked', 1: 'outside grid', 2: 'degenerate', 3: 'undetermined'}
 
@@ -39,13 +48,13 @@ def write_series(name, folder):
     """The scene's field as folder/field.pvd + frame_NNN.vti (inline binary: VTK 9.2's XML readers
     cannot read appended data with Debian 12's expat); returns the .pvd path and the times. The
     fluid scene is the particle series as it is."""
-    if name == FLUID:
+    if name in (FLUID, DROP):
         from paraview.modules.vtkPVVTKExtensionsIOCore import vtkPVDReader
         from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
         reader = vtkPVDReader()
-        reader.SetFileName(fluid_series())
+        reader.SetFileName(fluid_series(name))
         reader.UpdateInformation()
-        return fluid_series(), list(reader.GetOutputInformation(0).Get(SDDP.TIME_STEPS()))
+        return fluid_series(name), list(reader.GetOutputInformation(0).Get(SDDP.TIME_STEPS()))
     kind, frames, revolutions, dims = SCENES[name]
     scene = vtkPaperSceneSource()
     scene.SetScene(kind)
@@ -84,9 +93,8 @@ def write_series(name, folder):
 
 
 # The velocity methods of the distributed runs: the default, band flow (its fits synced between
-# the ranks), and rigid completion (the previous default). Remeshing and topology change gather
-# onto piece 0 with a warning (vtkSurfaceTracker::NotDistributed; TestParallelController checks
-# that).
+# the ranks), and rigid completion (the previous default). Remeshing and topology change run
+# distributed too, not bitwise the serial result (TestParallelRemeshing checks invariants).
 DISTRIBUTED_METHODS = {'band flow': vtkSurfaceTracker.BAND_FLOW,
                        'rigid completion': vtkSurfaceTracker.RIGID_COMPLETION}
 
@@ -111,7 +119,7 @@ def serial_reference(pvd, t, method=None):
 def field_of(reader, pvd):
     """The field a series' reader gives: itself, or for the particle series the Metaball Field
     on it (plain VTK)."""
-    if pvd != fluid_series():
+    if not particle_series(pvd):
         return reader
     field = vtkMetaballField()
     field.SetInputConnection(reader.GetOutputPort())
