@@ -224,11 +224,14 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
   std::vector<char> active;
   if (topology)
   {
-    const size_t moving = static_cast<size_t>(std::count_if(s.Stat.begin(), s.Stat.end(),
-      [](VertexStatus v) { return v == VertexStatus::Tracked || v == VertexStatus::Undetermined; }));
-    const std::vector<long long> counts = comm.SumEach(
-      { static_cast<long long>(moving), static_cast<long long>(this->OwnedCount()) });
-    // (moving counts ghosts too: near enough for "most vertices stopped", as in serial)
+    // As in serial: a mesh most of whose vertices stopped is left as it is (over all processes).
+    long long moving = 0;
+    for (size_t i = 0; i < n; ++i)
+    {
+      moving += part.Owned()[i] &&
+        (s.Stat[i] == VertexStatus::Tracked || s.Stat[i] == VertexStatus::Undetermined);
+    }
+    const std::vector<long long> counts = comm.SumEach({ moving, this->OwnedCount() });
     if (2 * counts[0] >= counts[1])
     {
       TopologyOptions t;
