@@ -65,10 +65,10 @@ Vec3 Vec3At(const std::vector<double>& values, size_t i, size_t stride = 3, size
   return Vec3(p[0], p[1], p[2]);
 }
 
-// The processes in rounds: a greedy colouring of the processes whose boxes touch (a face, an
-// edge or a corner), in rank order, so that no two of a round touch (every process computes the
-// same rounds).
-std::vector<std::vector<int>> CentreRounds(const Decomposition& boxes)
+// The processes in rounds: a greedy colouring, in rank order, of the processes whose boxes lie
+// within `separation` cells of each other (0: touching, a face, an edge or a corner), so that no
+// two of a round do (every process computes the same rounds).
+std::vector<std::vector<int>> CentreRounds(const Decomposition& boxes, int separation)
 {
   const int p = static_cast<int>(boxes.boxes.size());
   std::vector<int> colour(p, -1);
@@ -76,7 +76,7 @@ std::vector<std::vector<int>> CentreRounds(const Decomposition& boxes)
   for (int a = 0; a < p; ++a)
   {
     std::vector<char> used(p + 1, 0);
-    for (int b : boxes.Neighbours(a, 0))
+    for (int b : boxes.Neighbours(a, separation))
     {
       if (colour[b] >= 0)
       {
@@ -110,7 +110,7 @@ void PartitionTracker::RemeshMesh(const GridField& field, int iterations, Relaxa
   if (!this->RemeshPass(
         field, iterations, relaxation, start, topology, remesh, parallelFor, nullptr, 0))
   {
-    return; // nothing changed anywhere: no strips to do either
+    return; // nothing changed or left anywhere: no strips to do either
   }
   const Decomposition& boxes = this->P->Boxes();
   const int me = this->P->Comm().Rank();
@@ -120,7 +120,9 @@ void PartitionTracker::RemeshMesh(const GridField& field, int iterations, Relaxa
   const double strip = std::max(4.0 * std::max(this->T.TargetLength(field), cell),
     topology ? 2.0 * TopologyOptions().blockSize * cell : 0.0);
   const int extend = static_cast<int>(std::floor(strip / cell));
-  const std::vector<std::vector<int>> rounds = CentreRounds(boxes);
+  // Centres of a round lie more than two strips apart: their strips do not meet, so no two
+  // processes change the same place, and a vertex is within the strip of one centre at most.
+  const std::vector<std::vector<int>> rounds = CentreRounds(boxes, 2 * extend + 1);
   for (size_t r = 0; rounds.size() > 1 && r < rounds.size(); ++r)
   {
     const std::vector<int>& centres = rounds[r];
@@ -221,6 +223,7 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
 
   // Topology change first, as in serial, where this process may (TopologyOptions' part).
   long long events = 0;
+  bool skipped = false; // a region some process had to leave (locked, or beyond its box)
   std::vector<char> active;
   if (topology)
   {
@@ -278,6 +281,7 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
       this->Change.detections[0] += static_cast<long>(found[1]);
       this->Change.detections[1] += static_cast<long>(found[2]);
       this->Skipped += found[3];
+      skipped = found[3] > 0;
     }
   }
   const bool changedTopology = comm.Sum(events) > 0;
@@ -291,7 +295,7 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
     s.FairDisp = std::move(m.pointChannels[tracker + 4].values);
     this->T.ImportState(
       std::move(s), part.LocalTriangles(), this->Opt, this->Length, part.MakeDistribution());
-    return false;
+    return skipped; // the strip rounds may do what this pass had to leave
   }
 
   RemeshOptions options;

@@ -597,26 +597,34 @@ void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
   const RemeshingOptions& changing = this->Opt.remeshing;
   const bool outOfBand =
     changing.enabled && this->P->Comm().Sum(this->T.OutOfBand(f1) ? 1 : 0) > 0;
+  {
+    TrackerState s;
+    this->T.ExportState(s);
+    s.Carried = std::move(this->Carried);
+    s.CarriedWidth = this->Width;
+    this->P->StoreRestLengths(s.Ring); // band flow carries them with the strain
+    this->Stuck += this->P->Migrate(s);
+    PhaseTimer timer(this->Spent, PartitionTimes::Import);
+    // The new ghosts' entries: the next step reads ghost positions before its first exchange (the
+    // mesh normals of the searches).
+    std::vector<VertexArray> arrays = { Entries(s.X), Entries(s.V), Entries(s.Res),
+      Entries(s.Det), Entries(s.FairDisp), Entries(s.Stat) };
+    if (this->Width > 0)
+    {
+      arrays.push_back({ s.Carried.data(), static_cast<size_t>(this->Width) * sizeof(double) });
+    }
+    this->P->Sync(arrays);
+    this->Carried = std::move(s.Carried);
+    this->T.ImportState(std::move(s), this->P->LocalTriangles(), this->Opt, this->Length,
+      this->P->MakeDistribution());
+  }
+  // Then the mesh changes, on the owners by position (a change must see every vertex in its
+  // box: one that moved in during the step is this process's only after the migration).
   if (outOfBand || (changing.topologyChange && this->Contour))
   {
     PhaseTimer timer(this->Spent, PartitionTimes::Numerics);
     this->RemeshMesh(f1, changing.stepIterations, Relaxation::Touched, false,
       changing.topologyChange && this->Contour, outOfBand, parallelFor);
-    return;
   }
-  TrackerState s;
-  this->T.ExportState(s);
-  s.Carried = std::move(this->Carried);
-  s.CarriedWidth = this->Width;
-  this->P->StoreRestLengths(s.Ring); // band flow carries them with the strain
-  this->Stuck += this->P->Migrate(s);
-  PhaseTimer timer(this->Spent, PartitionTimes::Import);
-  // The new ghosts' entries: the next step reads ghost positions before its first exchange (the
-  // mesh normals of the searches).
-  this->P->Sync({ Entries(s.X), Entries(s.V), Entries(s.Res), Entries(s.Det), Entries(s.FairDisp),
-    Entries(s.Stat) });
-  this->Carried = std::move(s.Carried);
-  this->T.ImportState(
-    std::move(s), this->P->LocalTriangles(), this->Opt, this->Length, this->P->MakeDistribution());
 }
 }

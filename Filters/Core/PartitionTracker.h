@@ -87,9 +87,10 @@ public:
   /// Remeshings (summed over the processes) in which the remesher refused a process's part
   /// (Remesh.h's RemeshCounts::error: it stayed as it was).
   long long RemeshRefused() const { return this->Refused; }
-  /// Topology regions (summed over the processes, since the start) left as they were: a
-  /// locked vertex in them after the strip rounds too, or a contour beyond the field's window,
-  /// or a fallback (Topology.h) a distributed run does not take.
+  /// Topology regions a pass left as they were (summed over the processes and the passes, since
+  /// the start): a locked vertex in them, or a contour beyond the process's box or window (the
+  /// strip rounds then take most of those of the first pass), or a fallback (Topology.h) a
+  /// distributed run does not take.
   long long TopologySkipped() const { return this->Skipped; }
   /// Remeshing's projections (this process's, since the start) refused because the field's
   /// window could not serve them (not counted as the steps' window misses).
@@ -115,7 +116,7 @@ public:
 private:
   // One pass of RemeshMesh, after moving the owned vertices that have a destination there
   // (destinations: per local vertex, as Migrate's; null: no move, on every process).
-  // True when any process changed its part. extend: the cells around this box where this
+  // True when any process changed its part or left a topology region. extend: the cells around this box where this
   // process may replace topology regions (-1: none in this pass).
   bool RemeshPass(const GridField& field, int iterations, Relaxation relaxation, bool start,
     bool topology, bool remesh, const ParallelFor& parallelFor,

@@ -22,8 +22,9 @@ result is not the serial one to the bit; the test checks what must hold regardle
   interpolate both alike: the difference is never larger than the start's, whose remeshing
   projects the points and takes them as the input positions), an integer label only takes
   values it had (never blended), texture coordinates stay finite;
-- with topology change (the drop falling into the pool, rigid completion), the mesh has the
-  field's components at the end (the serial run's too), and counted topology events.
+- with topology change (the drop falling into the pool, rigid completion; with remeshing and
+  alone), the mesh has the field's components at the end (the serial run's too), and counted
+  topology events.
 
 Usage: mpirun -np N pvbatch --symmetric TestParallelRemeshing.py SCENE [SCENE ...]"""
 import os
@@ -79,12 +80,12 @@ def painted_surface(field, t0):
     return surface
 
 
-def tracker_on(field, surface, topology=False):
+def tracker_on(field, surface, topology=False, remeshing=True):
     tracker = vtkSurfaceTracker()
     tracker.SetInputConnection(field.GetOutputPort())
     if surface is not None:
         tracker.SetSurfaceData(surface)
-    tracker.SetRemeshing(True)
+    tracker.SetRemeshing(remeshing)
     tracker.SetTopologyChange(topology)
     if topology:
         # Rigid completion: band flow's warps on the falling drop leave the 16 ghost levels at
@@ -204,8 +205,8 @@ def check(name, whole, reference, surface, spacing, start_error):
     return problems, summary
 
 
-def run(name, field, surface, times, spacing, topology=False):
-    tracker = tracker_on(field, surface, topology)
+def run(name, field, surface, times, spacing, topology=False, remeshing=True):
+    tracker = tracker_on(field, surface, topology, remeshing)
     messages = Messages(tracker)
     tracker.UpdateTimeStep(times[0], rank, ranks, 0)
     # The largest error over the ranks at the start (rank 0 gets every rank's).
@@ -237,7 +238,7 @@ def run(name, field, surface, times, spacing, topology=False):
         append.AddInputData(other)
     append.Update()
     whole = append.GetOutput()
-    serial = tracker_on(field, surface, topology)
+    serial = tracker_on(field, surface, topology, remeshing)
     serial.UpdateTimeStep(times[-1])
     problems, summary = check(name, whole, serial.GetOutput(), surface, spacing, max(start))
     if topology:
@@ -250,7 +251,8 @@ def run(name, field, surface, times, spacing, topology=False):
             problems.append('no topology event')
         summary += ', %d topology events, the field %d components' % (events, fields)
     print('%s, %s, %s, %d ranks, pieces of %s points: %s: %s'
-          % (name, 'remeshing and topology change' if topology else 'remeshing',
+          % (name, ' and '.join(w for w, on in (('remeshing', remeshing),
+                                                 ('topology change', topology)) if on),
              'contoured start' if surface is None else 'painted surface', ranks,
              '+'.join(map(str, sizes)), summary,
              'FAILED: ' + '; '.join(problems) if problems else 'invariants hold'))
@@ -275,6 +277,9 @@ for name in sys.argv[1:]:
     # the drop with topology change as well.
     for surface in (painted_surface(field, times[0]),) + ((None,) if name == 'rotation' else ()):
         run(name, field, surface, times, spacing, topology=name == pu.DROP)
+    if name == pu.DROP:  # topology change alone (its seams remeshed, as in serial)
+        run(name, field, painted_surface(field, times[0]), times, spacing, topology=True,
+            remeshing=False)
 
 sys.stdout.flush()
 if failures:
