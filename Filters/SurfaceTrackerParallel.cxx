@@ -387,7 +387,8 @@ bool DistributedRun::Start(vtkImageData* image, vtkDataArray* scalars, GridField
 
 std::string DistributedRun::Step(const GridField& f0, const GridField& f1, double dt, double time)
 {
-  const long long stranded = this->Run->Stranded(), refused = this->Run->RemeshRefused();
+  const long long stranded = this->Run->Stranded(), refused = this->Run->RemeshRefused(),
+                  undone = this->Run->TopologyUndone();
   this->Run->Step(f0, f1, dt, SMPFor);
   const long long misses = this->TakeMisses();
   const long long lost = this->Run->Stranded() - stranded;
@@ -403,6 +404,15 @@ std::string DistributedRun::Step(const GridField& f0, const GridField& f1, doubl
         std::to_string(time) + ": the remesher refused the part of " +
         std::to_string(this->Run->RemeshRefused() - refused) +
         " processes (left as they were)";
+    }
+    if (this->Run->TopologyUndone() > undone)
+    {
+      report += std::string(report.empty() ? "" : "; ") + "distributed topology change, step to time " +
+        std::to_string(time) + ": " + std::to_string(this->Run->TopologyUndone() - undone) +
+        " regions where the mesh and the field disagree reach beyond every process's " +
+        std::to_string(DistributedGhostLevels) +
+        " ghost levels and were left as they were for this step (a serial run replaces them; with "
+        "fewer processes the boxes and their windows are larger)";
     }
   }
   if (misses == 0 && lost == 0)

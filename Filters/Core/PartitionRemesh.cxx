@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <limits>
 #include <cmath>
 #include <numeric>
 
@@ -52,6 +53,48 @@ std::vector<int> GhostDepth(const std::vector<char>& owned,
     front.swap(next);
   }
   return d;
+}
+
+// Grid-point boxes { i0, i1, j0, j1, k0, k1 }.
+Box Grow(const Box& b, int n)
+{
+  return { { b[0] - n, b[1] + n, b[2] - n, b[3] + n, b[4] - n, b[5] + n } };
+}
+
+Box Clamp(const Box& b, const std::array<int, 3>& dims)
+{
+  Box c;
+  for (int a = 0; a < 3; ++a)
+  {
+    c[2 * a] = std::max(0, b[2 * a]);
+    c[2 * a + 1] = std::min(dims[a] - 1, b[2 * a + 1]);
+  }
+  return c;
+}
+
+bool Meet(const Box& p, const Box& q)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (p[2 * a + 1] < q[2 * a] || q[2 * a + 1] < p[2 * a])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Inside(const Box& b, const Decomposition& grid, const Vec3& x)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const double u = (x[a] - grid.origin[a]) / grid.spacing[a];
+    if (!(u >= b[2 * a] && u <= b[2 * a + 1]))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 void PushVec3(std::vector<double>& values, const Vec3& x)
@@ -106,14 +149,17 @@ void PartitionTracker::RemeshMesh(const GridField& field, int iterations, Relaxa
   // round's processes (the centres: no two touch): the neighbours' vertices within a strip width
   // of a centre's box move to it, which remeshes them with its own boundary locked further out,
   // and the migration by position at the end of the pass gives them back (docs/PARALLEL.md).
+  // With topology change, the regions no pass could replace (wider than a strip) are then
+  // replaced each by one process that holds them in its field's window (RegionRounds).
   this->Change = MeshChanges();
-  if (!this->RemeshPass(
-        field, iterations, relaxation, start, topology, remesh, parallelFor, nullptr, 0))
+  const Decomposition& boxes = this->P->Boxes();
+  const int me = this->P->Comm().Rank();
+  std::vector<Box> skipped;
+  if (!this->RemeshPass(field, iterations, relaxation, start, topology, remesh, parallelFor,
+        nullptr, &boxes.boxes[me], &skipped))
   {
     return; // nothing changed or left anywhere: no strips to do either
   }
-  const Decomposition& boxes = this->P->Boxes();
-  const int me = this->P->Comm().Rank();
   const double cell = boxes.spacing.minCoeff();
   // The strip: 4 L for remeshing; for topology change two blocks (a region's reach across a
   // boundary, within the 16 ghost levels with a stencil to spare).
@@ -140,14 +186,185 @@ void PartitionTracker::RemeshMesh(const GridField& field, int iterations, Relaxa
         }
       }
     }
+    const Box grown = Grow(boxes.boxes[me], extend);
     this->RemeshPass(field, iterations, relaxation, start, topology, true, parallelFor,
-      &destinations, centre ? extend : -1);
+      &destinations, centre ? &grown : nullptr, &skipped);
+  }
+  if (topology && this->P->Comm().Size() > 1)
+  {
+    this->RegionRounds(field, iterations, relaxation, start, parallelFor, std::move(skipped));
+  }
+}
+
+void PartitionTracker::RegionRounds(const GridField& field, int iterations,
+  Relaxation relaxation, bool start, const ParallelFor& parallelFor, std::vector<Box> skipped)
+{
+  PartitionedMesh& part = *this->P;
+  Communicator& comm = part.Comm();
+  const Decomposition& boxes = part.Boxes();
+  const int me = comm.Rank();
+  const double cell = boxes.spacing.minCoeff();
+  const TopologyOptions defaults;
+  // A region may grow by a block per retry; the vertices within 4 L beyond that move too, so
+  // that the locked ones (next to a ghost) lie outside whatever it grows to.
+  const int growth = defaults.blockSize * (defaults.retries + 1);
+  const int reach =
+    growth + static_cast<int>(std::ceil(4.0 * std::max(this->T.TargetLength(field), cell) / cell));
+  // Every process's window, a stencil in where it is not the grid's face (where its contours
+  // may lie).
+  Box window;
+  for (int a = 0; a < 3; ++a)
+  {
+    const int b = field.WindowBegin()[a], e = b + field.WindowDimensions()[a] - 1;
+    window[2 * a] = b == 0 ? 0 : b + 3;
+    window[2 * a + 1] = e == boxes.dims[a] - 1 ? e : e - 3;
+  }
+  const std::vector<long long> windows = comm.AllGather({ window.begin(), window.end() });
+  const auto within = [](const Box& inner, const Box& outer) {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (inner[2 * a] < outer[2 * a] || inner[2 * a + 1] > outer[2 * a + 1])
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  for (int sweep = 0; sweep < 2; ++sweep)
+  {
+    // Every process's skipped regions (padded to the same count), merged while their moving
+    // boxes meet, so that a vertex moves for one region at most.
+    long long count = 0;
+    for (long long c : comm.AllGather({ static_cast<long long>(skipped.size()) }))
+    {
+      count = std::max(count, c);
+    }
+    if (count == 0)
+    {
+      return;
+    }
+    std::vector<long long> mine(static_cast<size_t>(6 * count), -1);
+    for (size_t k = 0; k < skipped.size(); ++k)
+    {
+      std::copy(skipped[k].begin(), skipped[k].end(), mine.begin() + 6 * k);
+    }
+    std::vector<Box> regions;
+    const std::vector<long long> all = comm.AllGather(mine);
+    for (size_t k = 0; k + 6 <= all.size(); k += 6)
+    {
+      if (all[k] >= 0)
+      {
+        Box e;
+        std::copy_n(all.begin() + k, 6, e.begin());
+        regions.push_back(e);
+      }
+    }
+    for (bool merged = true; merged;)
+    {
+      merged = false;
+      for (size_t i = 0; i < regions.size() && !merged; ++i)
+      {
+        for (size_t j = i + 1; j < regions.size() && !merged; ++j)
+        {
+          if (Meet(Grow(regions[i], reach), Grow(regions[j], reach)))
+          {
+            for (int a = 0; a < 3; ++a)
+            {
+              regions[i][2 * a] = std::min(regions[i][2 * a], regions[j][2 * a]);
+              regions[i][2 * a + 1] = std::max(regions[i][2 * a + 1], regions[j][2 * a + 1]);
+            }
+            regions.erase(regions.begin() + static_cast<long>(j));
+            merged = true;
+          }
+        }
+      }
+    }
+    // Each region's process: one whose window holds it with its growth, nearest to its
+    // middle (the lowest rank among equals); none: it stays as it is (counted).
+    std::vector<int> centreOf(regions.size(), -1);
+    for (size_t k = 0; k < regions.size(); ++k)
+    {
+      const Box& e = regions[k];
+      const Vec3 middle = boxes.origin +
+        boxes.spacing.cwiseProduct(Vec3(0.5 * (e[0] + e[1]), 0.5 * (e[2] + e[3]), 0.5 * (e[4] + e[5])));
+      // Preferred: a window with room for the region's growths.
+      double best = std::numeric_limits<double>::infinity();
+      for (int c = 0; c < comm.Size(); ++c)
+      {
+        Box w;
+        std::copy_n(windows.begin() + 6 * c, 6, w.begin());
+        const bool room = within(Clamp(Grow(e, growth), boxes.dims), w);
+        const double d = boxes.Distance(c, middle) - (room ? 1e300 : 0.0);
+        if (within(e, w) && d < best)
+        {
+          best = d;
+          centreOf[k] = c;
+        }
+      }
+      this->Undone += centreOf[k] < 0 ? 1 : 0;
+    }
+    // Rounds: each process does one region per round.
+    std::vector<Box> next;
+    for (int round = 0;; ++round)
+    {
+      std::vector<int> taken(comm.Size(), 0);
+      std::vector<size_t> these;
+      for (size_t k = 0; k < regions.size(); ++k)
+      {
+        const int c = centreOf[k];
+        if (c >= 0 && taken[c]++ == round)
+        {
+          these.push_back(k);
+        }
+      }
+      if (these.empty())
+      {
+        break;
+      }
+      std::vector<int> destinations(part.Ids().size(), -1);
+      const std::vector<Vec3>& X = this->T.Points();
+      const std::vector<int>& neighbours = part.NeighbourRanks();
+      const Box* scan = nullptr;
+      Box mineScan;
+      for (size_t k : these)
+      {
+        const int c = centreOf[k];
+        if (c == me)
+        {
+          mineScan = Clamp(Grow(regions[k], growth), boxes.dims);
+          scan = &mineScan;
+          continue;
+        }
+        if (std::find(neighbours.begin(), neighbours.end(), c) == neighbours.end())
+        {
+          continue; // not a neighbour: its vertices stay (ghosts there, the region is left)
+        }
+        // Those near the region within the centre's window (with a stencil to spare): the
+        // topology change evaluates the field at every local triangle.
+        Box moving = Grow(regions[k], reach);
+        for (int a = 0; a < 6; ++a)
+        {
+          const long long w = windows[6 * c + a];
+          moving[a] = a % 2 ? std::min<long long>(moving[a], w) : std::max<long long>(moving[a], w);
+        }
+        for (size_t i = 0; i < destinations.size(); ++i)
+        {
+          if (part.Owned()[i] && X[i].allFinite() && Inside(moving, boxes, X[i]))
+          {
+            destinations[i] = c;
+          }
+        }
+      }
+      this->RemeshPass(field, iterations, relaxation, start, true, true, parallelFor,
+        &destinations, scan, &next);
+    }
+    skipped = std::move(next);
   }
 }
 
 bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxation relaxation,
   bool start, bool topology, bool remesh, const ParallelFor& parallelFor,
-  const std::vector<int>* destinations, int extend)
+  const std::vector<int>* destinations, const Box* scan, std::vector<Box>* skippedRegions)
 {
   PartitionedMesh& part = *this->P;
   Communicator& comm = part.Comm();
@@ -242,24 +459,24 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
       const double h = field.MeanSpacing();
       t.coverage =
         std::max({ 2.0, this->T.TargetLength(field) / h + 1.0, 1.5 * this->StartEdge / h });
-      const auto& box = part.Boxes().boxes[comm.Rank()];
+      const Box& box = scan ? *scan : part.Boxes().boxes[comm.Rank()];
       const auto& wb = field.WindowBegin();
       const auto& wd = field.WindowDimensions();
-      // Scan this box (a centre of a strip round: and the strip around it), and replace only
-      // regions whose contour's box lies there too, and in the window 3 points (a stencil) in:
-      // so no two processes put a contour in the same place.
+      // Scan the given box (this process's, a strip round's centre's with the strip, a
+      // region's), and replace only regions whose contour's box lies there too, and in the
+      // window 3 points (a stencil) in: so no two processes put a contour in the same place.
       for (int a = 0; a < 3; ++a)
       {
         const int dims = part.Boxes().dims[a];
-        t.scan[2 * a] = std::max(wb[a], box[2 * a] - extend);
-        t.scan[2 * a + 1] = std::min(wb[a] + wd[a] - 1, box[2 * a + 1] + extend);
+        t.scan[2 * a] = std::max(wb[a], box[2 * a]);
+        t.scan[2 * a + 1] = std::min(wb[a] + wd[a] - 1, box[2 * a + 1]);
         t.allowed[2 * a] = std::max(t.scan[2 * a], wb[a] == 0 ? 0 : wb[a] + 3);
         t.allowed[2 * a + 1] =
           std::min(t.scan[2 * a + 1], wb[a] + wd[a] == dims ? dims - 1 : wb[a] + wd[a] - 1 - 3);
       }
       t.fallback = false;
       const std::int64_t firstNew = m.nextId;
-      const TopologyResult r = extend >= 0
+      const TopologyResult r = scan
         ? ChangeTopology(m, field, t, this->Contour, this->Search, parallelFor)
         : TopologyResult();
       if (r.Changed())
@@ -274,6 +491,11 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
             st.values[i] = static_cast<double>(VertexStatus::Tracked); // on the field's contour
           }
         }
+      }
+      if (skippedRegions)
+      {
+        skippedRegions->insert(
+          skippedRegions->end(), r.skippedExtents.begin(), r.skippedExtents.end());
       }
       const std::vector<long long> found =
         comm.SumEach({ r.regions, r.offSurface, r.uncovered, r.skipped });

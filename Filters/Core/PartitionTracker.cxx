@@ -144,6 +144,8 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
   this->Change = MeshChanges();
   this->Changed = false;
   this->Refused = 0;
+  this->Skipped = 0;
+  this->Undone = 0;
   // Remeshing carries the rest positions and the given arrays with the vertices.
   const bool remeshing = options.remeshing.enabled;
   const bool changing = remeshing || options.remeshing.topologyChange;

@@ -11,6 +11,9 @@
 
 namespace surftrack
 {
+/// A box of grid points { i0, i1, j0, j1, k0, k1 } (inclusive).
+using Box = std::array<int, 6>;
+
 class PartitionTracker
 {
 public:
@@ -92,6 +95,9 @@ public:
   /// strip rounds then take most of those of the first pass), or a fallback (Topology.h) a
   /// distributed run does not take.
   long long TopologySkipped() const { return this->Skipped; }
+  /// Topology regions left as they were at the end of a mesh change (since the start): no
+  /// process's field window holds them (RegionRounds). A serial run replaces them.
+  long long TopologyUndone() const { return this->Undone; }
   /// Remeshing's projections (this process's, since the start) refused because the field's
   /// window could not serve them (not counted as the steps' window misses).
   long long RemeshWindowRefusals() const { return this->WindowRefusals; }
@@ -116,11 +122,19 @@ public:
 private:
   // One pass of RemeshMesh, after moving the owned vertices that have a destination there
   // (destinations: per local vertex, as Migrate's; null: no move, on every process).
-  // True when any process changed its part or left a topology region. extend: the cells around this box where this
-  // process may replace topology regions (-1: none in this pass).
+  // True when any process changed its part or left a topology region. scan: the grid points
+  // where this process looks for and may replace topology regions (null: none in this pass);
+  // skippedRegions: where this process's regions left as they were go (their boxes).
   bool RemeshPass(const GridField& field, int iterations, Relaxation relaxation, bool start,
     bool topology, bool remesh, const ParallelFor& parallelFor,
-    const std::vector<int>* destinations, int extend);
+    const std::vector<int>* destinations, const Box* scan, std::vector<Box>* skippedRegions);
+  // After the strip rounds: each region no pass could replace (the grid-point boxes of every
+  // process's `skipped`, merged where the vertices they move would meet) goes to one process
+  // whose field window holds it; the owned vertices near it move there, it replaces the region
+  // (scanning only there) and remeshes, in rounds of one region per process. Twice at most
+  // (what the first time left); a region no window holds stays, counted in TopologyUndone.
+  void RegionRounds(const GridField& field, int iterations, Relaxation relaxation, bool start,
+    const ParallelFor& parallelFor, std::vector<Box> skipped);
   // The start's pieces.
   void BuildRings(TrackerState& state);
   void BuildNeighbourhoods(TrackerState& state, const NeighbourSearch& search, double radius);
@@ -144,6 +158,7 @@ private:
   double Radius = 0.0; // the fit neighbourhoods' (0: none)
   long long Refused = 0;
   long long Skipped = 0;
+  long long Undone = 0;
   long long WindowRefusals = 0;
   GlobalId IdBase = 0;
   std::size_t Cap = 0;

@@ -168,20 +168,7 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
     std::array<int, 6> extent{ { 0, blocks.Cells[0], 0, blocks.Cells[1], 0, blocks.Cells[2] } };
     if (!global)
     {
-      extent = { { blocks.Cells[0], 0, blocks.Cells[1], 0, blocks.Cells[2], 0 } };
-      for (int k = 0; k < blocks.N[2]; ++k)
-        for (int j = 0; j < blocks.N[1]; ++j)
-          for (int i = 0; i < blocks.N[0]; ++i)
-            if (label[blocks.Index(i, j, k)] == g)
-            {
-              const int c[3] = { i, j, k };
-              for (int a = 0; a < 3; ++a)
-              {
-                extent[2 * a] = std::min(extent[2 * a], std::max(0, c[a] * blocks.Size - 1));
-                extent[2 * a + 1] = std::max(
-                  extent[2 * a + 1], std::min(blocks.Cells[a], (c[a] + 1) * blocks.Size + 1));
-              }
-            }
+      extent = blocks.Extent([&](std::size_t b) { return label[b] == g; });
     }
     bool outside = false;
     for (int a = 0; a < 3 && part; ++a)
@@ -191,6 +178,7 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
     if (part && (outside || lockedGroup[g]))
     {
       ++result.skipped;
+      result.skippedExtents.push_back(extent);
       continue;
     }
     std::vector<Vec3> p;
@@ -512,6 +500,7 @@ TopologyResult ChangeTopology(SurfaceMesh& mesh, const GridField& field,
   std::vector<int> label;
   for (int attempt = 0; attempt <= options.retries; ++attempt)
   {
+    result.skippedExtents.clear(); // those of this growth
     const int groups = Label(region, blocks, label);
     if (replacement.Apply(blocks, label, groups, false, out, result))
     {
@@ -525,6 +514,9 @@ TopologyResult ChangeTopology(SurfaceMesh& mesh, const GridField& field,
   }
   if (!options.fallback)
   {
+    // The last growth's box (its contour's).
+    const std::array<int, 6> box = blocks.Extent([&](std::size_t b) { return region[b] != 0; });
+    result.skippedExtents.assign(1, box);
     ++result.skipped;
     return result;
   }

@@ -87,6 +87,9 @@ struct TopologyResult
   /// Regions left as they are because they reach beyond options.allowed or hold a locked
   /// vertex (a distributed run's), and fallbacks not taken (options.fallback false).
   long skipped = 0;
+  /// The grid-point boxes { i0, i1, j0, j1, k0, k1 } of the regions left so (of the last
+  /// growth tried): where a distributed run hands the vertices to one process to do them.
+  std::vector<std::array<int, 6>> skippedExtents;
   /// #V of the new mesh: the contour's vertices and the seams' (to remesh), or empty when
   /// nothing changed.
   std::vector<char> active;

@@ -69,6 +69,28 @@ struct Blocks
     return static_cast<long>(this->Index(c[0] / this->Size, c[1] / this->Size, c[2] / this->Size));
   }
 
+  // The grid points { i0, i1, j0, j1, k0, k1 } of the blocks where in(index) holds, a point
+  // beyond them on each side (within the grid): the box a region's contour is taken on.
+  template <typename In>
+  std::array<int, 6> Extent(const In& in) const
+  {
+    std::array<int, 6> e{ { this->Cells[0], 0, this->Cells[1], 0, this->Cells[2], 0 } };
+    for (int k = 0; k < this->N[2]; ++k)
+      for (int j = 0; j < this->N[1]; ++j)
+        for (int i = 0; i < this->N[0]; ++i)
+          if (in(this->Index(i, j, k)))
+          {
+            const int c[3] = { i, j, k };
+            for (int a = 0; a < 3; ++a)
+            {
+              e[2 * a] = std::min(e[2 * a], std::max(0, c[a] * this->Size - 1));
+              e[2 * a + 1] =
+                std::max(e[2 * a + 1], std::min(this->Cells[a], (c[a] + 1) * this->Size + 1));
+            }
+          }
+    return e;
+  }
+
   int Size;
   Vec3 Origin, Spacing;
   std::array<int, 3> Cells, N;

@@ -221,8 +221,15 @@ def run(name, field, surface, times, spacing, topology=False, remeshing=True):
     tracker.UpdateTimeStep(times[-1], rank, ranks, 0)
     if not tracker.GetDistributed():
         failures.append('%s: rank %d did not track distributed' % (name, rank))
-    if messages.warnings or messages.errors:
-        failures.append('%s: rank %d said %s' % (name, rank, messages.warnings + messages.errors))
+    # On the tiny drop (36 x 36 x 40 points) two warnings are expected, and say why the run
+    # differs from serial there: a lost vertex's recovery projecting more than 13 cells past its
+    # box (beyond its stencil's reach in the 16 ghost levels, also with remeshing alone), and at
+    # 3 ranks a topology region wider than any process's window, left for one step.
+    expected = [w for w in messages.warnings if name == pu.DROP and (
+        'fell outside their process' in w or 'regions where the mesh and the field disagree' in w)]
+    unexpected = [w for w in messages.warnings if w not in expected] + messages.errors
+    if unexpected:
+        failures.append('%s: rank %d said %s' % (name, rank, unexpected))
     piece = vtkPolyData()
     piece.DeepCopy(tracker.GetOutput())
     if rank != 0:
@@ -250,6 +257,9 @@ def run(name, field, surface, times, spacing, topology=False, remeshing=True):
         if events == 0:
             problems.append('no topology event')
         summary += ', %d topology events, the field %d components' % (events, fields)
+    if expected:
+        summary += ', warned (rank 0): %s' % '; '.join(
+            w.split('): ', 1)[-1].split(':', 1)[-1][:90].strip() + '...' for w in expected)
     print('%s, %s, %s, %d ranks, pieces of %s points: %s: %s'
           % (name, ' and '.join(w for w, on in (('remeshing', remeshing),
                                                  ('topology change', topology)) if on),
