@@ -13,6 +13,7 @@ add_library(SurfaceTrackingCore OBJECT
   Core/PartitionBoxes.cxx
   Core/PartitionMigrate.cxx
   Core/PartitionOutput.cxx
+  Core/PartitionRegions.cxx
   Core/PartitionRemesh.cxx
   Core/PartitionTracker.cxx
   Core/Projection.cxx

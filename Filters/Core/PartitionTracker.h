@@ -14,6 +14,12 @@ namespace surftrack
 /// A box of grid points { i0, i1, j0, j1, k0, k1 } (inclusive).
 using Box = std::array<int, 6>;
 
+/// The box n points larger on every side (n < 0: smaller).
+inline Box Grow(const Box& b, int n)
+{
+  return { { b[0] - n, b[1] + n, b[2] - n, b[3] + n, b[4] - n, b[5] + n } };
+}
+
 class PartitionTracker
 {
 public:
