@@ -243,7 +243,10 @@ int vtkSurfaceTracker::RequestUpdateExtent(
     in.Piece = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
       ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER())
       : 0;
-    in.Controller = surftrack::adapter::PieceController(in.Piece, in.NumberOfPieces);
+    // Topology change is not distributed yet (docs/PARALLEL.md): those runs gather.
+    in.Controller = this->TopologyChange
+      ? nullptr
+      : surftrack::adapter::PieceController(in.Piece, in.NumberOfPieces);
     if (static_cast<bool>(in.Controller) != static_cast<bool>(in.Run))
     {
       this->CachedIndex = -1; // distributed and not keep different states
@@ -433,6 +436,7 @@ int vtkSurfaceTracker::RequestData(
     // Said once per tracking run and number of pieces.
     vtkWarningMacro(<< "the output is asked for in " << in.NumberOfPieces
                     << " pieces, and distributed tracking does not support this configuration"
+                    << (this->TopologyChange ? " (topology change is not distributed)" : "")
                     << ": piece 0 reads the whole field and tracks the whole mesh, the other "
                        "pieces are empty (docs/PARALLEL.md)");
     in.WarnedPieces = in.NumberOfPieces;

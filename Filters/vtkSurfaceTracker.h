@@ -44,10 +44,10 @@
  * an input or of a parameter, or ResetCache() starts again from StartTime.
  *
  * Pieces (MPI, streaming): asked for one piece per MPI process, the filter tracks distributed,
- * each process its piece of the mesh, with the serial result (with Remeshing or TopologyChange
- * on, each process changes its part with the piece boundary locked, then the boundary strips
- * round by round: nothing duplicated or lost, not the serial mesh to the bit). Otherwise
- * (pieces that are not one per process) it gathers: piece 0 reads the whole field and
+ * each process its piece of the mesh, with the serial result (with Remeshing on, each process
+ * remeshes its part with the piece boundary locked, then the boundary strips round by round:
+ * nothing duplicated or lost, not the serial mesh to the bit). Otherwise (TopologyChange on,
+ * pieces that are not one per process) it gathers: piece 0 reads the whole field and
  * tracks the whole mesh, exactly as one piece would, and warns that it does; the other pieces are
  * empty, with every array (docs/PARALLEL.md).
  *

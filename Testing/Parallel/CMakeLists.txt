@@ -43,7 +43,7 @@ foreach (ranks IN ITEMS 2 3)
   # Remeshing distributed: the invariants against the serial run (nothing duplicated or lost).
   add_test(NAME Parallel.TestParallelRemeshing.np${ranks}
     COMMAND ${surfacetracking_mpirun} -np ${ranks} "${SURFACETRACKING_PVBATCH}" --symmetric
-      "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelRemeshing.py" ${surfacetracking_parallel_scenes} drop)
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelRemeshing.py" ${surfacetracking_parallel_scenes})
   set_tests_properties(Parallel.TestParallelRemeshing.np${ranks} PROPERTIES
     ENVIRONMENT "${surfacetracking_parallel_env}" LABELS parallel PROCESSORS 2 TIMEOUT 300)
 endforeach ()

@@ -4,7 +4,8 @@ PVD reader class asks for its piece (UpdateTimeStep(t, rank, N, 0)); the pieces 
 through the controller, which compares their union with a serial run of its own (piece 0 of 1):
 the same number of points, every point within 1e-9, every point array equal, with band flow (the
 default) and rigid completion, without a warning or an error; every rank checks that it tracked
-distributed (not gathered), also with topology change on the rotation.
+distributed (not gathered), and that with topology change the rotation gathers onto piece 0
+instead.
 
 Usage: mpirun -np N pvbatch --symmetric TestParallelController.py SCENE [SCENE ...]"""
 import os
@@ -59,16 +60,18 @@ for name in sys.argv[1:]:
         pieces[method_name] = vtkPolyData()
         pieces[method_name].DeepCopy(tracker.GetOutput())
         sent[method_name] = tracker.GetSentBytes()
-    # Remeshing and topology change run distributed too (TestParallelRemeshing.py checks them).
+    # Topology change is not distributed yet: the run gathers onto piece 0 (remeshing is
+    # distributed: TestParallelRemeshing.py).
     for options in ({'TopologyChange': True},) if name == 'rotation' else ():
-        changing = vtkSurfaceTracker()
-        changing.SetInputConnection(field.GetOutputPort())
+        gathered = vtkSurfaceTracker()
+        gathered.SetInputConnection(field.GetOutputPort())
         for key, value in options.items():
-            getattr(changing, 'Set' + key)(value)
-        changing.UpdateTimeStep(times[1], rank, ranks, 0)
-        if not changing.GetDistributed():
-            failures.append('%s with %s: rank %d did not track distributed'
-                            % (name, options, rank))
+            getattr(gathered, 'Set' + key)(value)
+        gathered.UpdateTimeStep(times[1], rank, ranks, 0)
+        n = gathered.GetOutput().GetNumberOfPoints()
+        if gathered.GetDistributed() or (n == 0) != (rank != 0):
+            failures.append('%s with %s: rank %d distributed %d, %d points'
+                            % (name, options, rank, gathered.GetDistributed(), n))
     if rank != 0:
         for method_name in pu.DISTRIBUTED_METHODS:
             controller.Send(pieces[method_name], 0, TAG)

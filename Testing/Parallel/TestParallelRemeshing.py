@@ -18,12 +18,12 @@ result is not the serial one to the bit; the test checks what must hold regardle
   26.5 and 30.3 against 0.7 on the SPH scene; the largest |SurfaceDistance| at most 1.5 times the
   serial's plus a hundredth of a cell);
 - the carried arrays: a linear function of the input position painted on the surface stays that
-  function of each vertex's carried input position (splits and topology change's transfer
-  interpolate both alike: the difference is never larger than the start's, whose remeshing
+  function of each vertex's carried input position (splits interpolate both alike: the difference is never larger than the start's, whose remeshing
   projects the points and takes them as the input positions), an integer label only takes
   values it had (never blended), texture coordinates stay finite;
-- with topology change (the drop falling into the pool, rigid completion), the mesh has the
-  field's components at the end (the serial run's too), and counted topology events.
+- (topology change is not distributed yet and gathers: TestParallelController checks that; the
+  core's distributed topology pass, PartitionTracker::RemeshMesh with `topology`, is not enabled
+  by the filter: docs/PARALLEL.md.)
 
 Usage: mpirun -np N pvbatch --symmetric TestParallelRemeshing.py SCENE [SCENE ...]"""
 import os
@@ -79,14 +79,14 @@ def painted_surface(field, t0):
     return surface
 
 
-def tracker_on(field, surface, topology=False):
+def tracker_on(field, surface, topology=False, surface_scene=None):
     tracker = vtkSurfaceTracker()
     tracker.SetInputConnection(field.GetOutputPort())
     if surface is not None:
         tracker.SetSurfaceData(surface)
     tracker.SetRemeshing(True)
     tracker.SetTopologyChange(topology)
-    if topology:
+    if topology or surface_scene == pu.DROP:
         # Rigid completion: band flow's warps on the falling drop leave the 16 ghost levels at
         # some steps (a window miss, reported, also without remeshing), which this test is not
         # about.
@@ -205,7 +205,7 @@ def check(name, whole, reference, surface, spacing, start_error):
 
 
 def run(name, field, surface, times, spacing, topology=False):
-    tracker = tracker_on(field, surface, topology)
+    tracker = tracker_on(field, surface, topology, name)
     messages = Messages(tracker)
     tracker.UpdateTimeStep(times[0], rank, ranks, 0)
     # The largest error over the ranks at the start (rank 0 gets every rank's).
@@ -237,7 +237,7 @@ def run(name, field, surface, times, spacing, topology=False):
         append.AddInputData(other)
     append.Update()
     whole = append.GetOutput()
-    serial = tracker_on(field, surface, topology)
+    serial = tracker_on(field, surface, topology, name)
     serial.UpdateTimeStep(times[-1])
     problems, summary = check(name, whole, serial.GetOutput(), surface, spacing, max(start))
     if topology:
@@ -271,10 +271,9 @@ for name in sys.argv[1:]:
     field.UpdateTimeStep(times[0])
     image = field.GetOutputDataObject(0)
     spacing = float(np.mean(image.GetSpacing()))
-    # The painted Surface input, and for the rotation also the contoured start (no Surface);
-    # the drop with topology change as well.
+    # The painted Surface input, and for the rotation also the contoured start (no Surface).
     for surface in (painted_surface(field, times[0]),) + ((None,) if name == 'rotation' else ()):
-        run(name, field, surface, times, spacing, topology=name == pu.DROP)
+        run(name, field, surface, times, spacing)
 
 sys.stdout.flush()
 if failures:

@@ -68,8 +68,7 @@ class TrackerPieces(unittest.TestCase):
         self.assertEqual(len(self.messages.warnings), 1)
         self.assertEqual(self.messages.errors, [])
 
-    def test_remeshing_and_topology_change_gather_too(self):
-        # Without a controller of one process per piece, they gather like every method.
+    def test_topology_change_gathers_and_says_why(self):
         tracker = self.p.tracker
         tracker.SetRemeshing(True)
         tracker.SetTopologyChange(True)
@@ -77,7 +76,7 @@ class TrackerPieces(unittest.TestCase):
         self.assertGreater(tracker.GetOutput().GetNumberOfPoints(), 500)
         self.assertFalse(tracker.GetDistributed())
         self.assertEqual(len(self.messages.warnings), 1, self.messages.warnings)
-        self.assertIn('does not support this configuration: piece 0 reads the whole field',
+        self.assertIn('(topology change is not distributed): piece 0 reads the whole field',
                       self.messages.warnings[0])
 
     def test_empty_pieces_have_the_surface_arrays(self):

@@ -93,8 +93,9 @@ def write_series(name, folder):
 
 
 # The velocity methods of the distributed runs: the default, band flow (its fits synced between
-# the ranks), and rigid completion (the previous default). Remeshing and topology change run
-# distributed too, not bitwise the serial result (TestParallelRemeshing checks invariants).
+# the ranks), and rigid completion (the previous default). Remeshing runs distributed too, not
+# bitwise the serial result (TestParallelRemeshing checks invariants); topology change gathers
+# onto piece 0 with a warning (TestParallelController checks that).
 DISTRIBUTED_METHODS = {'band flow': vtkSurfaceTracker.BAND_FLOW,
                        'rigid completion': vtkSurfaceTracker.RIGID_COMPLETION}
 
