@@ -332,8 +332,7 @@ bool DistributedRun::Start(vtkImageData* image, vtkDataArray* scalars, GridField
   std::vector<std::int64_t> given;
   this->Changes.clear();
   this->Carried = CarriedArrays();
-  const bool changing = options.remeshing.enabled || options.remeshing.topologyChange;
-  if (changing && initial.mesh)
+  if (options.remeshing.enabled && initial.mesh)
   {
     MeshAttributes attributes = CarryArrays(initial.mesh, initial.points, this->Carried);
     attributes.point.pop_back(); // the input positions: the partition has them
@@ -345,7 +344,7 @@ bool DistributedRun::Start(vtkImageData* image, vtkDataArray* scalars, GridField
       {
         warnings.push_back("the array '" + name +
           "' of the initial mesh is not numeric: it is not carried to the output once the mesh "
-          "is remeshed or its topology changes");
+          "is remeshed");
       }
     }
   }
@@ -369,7 +368,7 @@ bool DistributedRun::Start(vtkImageData* image, vtkDataArray* scalars, GridField
     structure->ShallowCopy(initial.mesh);
   }
   const bool started = this->Run->Start(
-    field, std::move(mesh), options, DistributedGhostLevels, SMPFor, LocatorSearch, ContourRegion);
+    field, std::move(mesh), options, DistributedGhostLevels, SMPFor, LocatorSearch);
   this->Changes.assign(1, this->Run->Changes());
   if (!surface)
   {
@@ -392,8 +391,7 @@ std::string DistributedRun::Step(const GridField& f0, const GridField& f1, doubl
   const long long misses = this->TakeMisses();
   const long long lost = this->Run->Stranded() - stranded;
   std::string report;
-  const RemeshingOptions& changing = this->Run->Tracker().Options().remeshing;
-  if (changing.enabled || changing.topologyChange)
+  if (this->Run->Tracker().Options().remeshing.enabled)
   {
     this->Changes.push_back(this->Run->Changes());
     report = CapWarning(this->Changes.back(), time);
@@ -425,8 +423,7 @@ void DistributedRun::FillOutput(vtkPolyData* output, const GridField& field, vtk
 {
   const bool surface = structure->GetNumberOfPoints() > 0;
   const PartitionTracker::Output piece = this->Output(field);
-  const RemeshingOptions& changing = this->Run->Tracker().Options().remeshing;
-  if (!changing.enabled && !changing.topologyChange)
+  if (!this->Run->Tracker().Options().remeshing.enabled)
   {
     FillPiece(output, piece, surface ? structure : nullptr);
     return;

@@ -246,11 +246,9 @@ std::string CapWarning(const MeshChanges& changes, double time)
 void ContourRegion(const GridField& field, double iso, const std::array<int, 6>& extent,
   std::vector<Vec3>& points, std::vector<std::array<int, 3>>& triangles)
 {
-  // The field's window of the grid (the whole grid in a serial run), in the grid's indices.
-  const auto& d = field.WindowDimensions();
-  const auto& w = field.WindowBegin();
+  const auto& d = field.Dimensions();
   vtkNew<vtkImageData> image;
-  image->SetExtent(w[0], w[0] + d[0] - 1, w[1], w[1] + d[1] - 1, w[2], w[2] + d[2] - 1);
+  image->SetDimensions(d[0], d[1], d[2]);
   image->SetOrigin(field.Origin().data());
   image->SetSpacing(field.Spacing().data());
   vtkNew<vtkDoubleArray> values;

@@ -3,7 +3,6 @@
 #include "PartitionTracker.h"
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <numeric>
 
@@ -11,49 +10,6 @@ namespace surftrack
 {
 namespace
 {
-// Per local vertex: the number of edges to the nearest ghost (INT_MAX beyond `depth`), over the
-// local triangles.
-std::vector<int> GhostDepth(const std::vector<char>& owned,
-  const std::vector<std::array<int, 3>>& triangles, int depth)
-{
-  const size_t n = owned.size();
-  std::vector<std::vector<int>> adjacent(n);
-  for (const auto& t : triangles)
-  {
-    for (int e = 0; e < 3; ++e)
-    {
-      adjacent[t[e]].push_back(t[(e + 1) % 3]);
-      adjacent[t[(e + 1) % 3]].push_back(t[e]);
-    }
-  }
-  std::vector<int> d(n, INT_MAX), front;
-  for (size_t i = 0; i < n; ++i)
-  {
-    if (!owned[i])
-    {
-      d[i] = 0;
-      front.push_back(static_cast<int>(i));
-    }
-  }
-  for (int level = 1; level <= depth && !front.empty(); ++level)
-  {
-    std::vector<int> next;
-    for (int i : front)
-    {
-      for (int j : adjacent[i])
-      {
-        if (d[j] == INT_MAX)
-        {
-          d[j] = level;
-          next.push_back(j);
-        }
-      }
-    }
-    front.swap(next);
-  }
-  return d;
-}
-
 void PushVec3(std::vector<double>& values, const Vec3& x)
 {
   values.insert(values.end(), x.data(), x.data() + 3);
@@ -100,26 +56,18 @@ std::vector<std::vector<int>> CentreRounds(const Decomposition& boxes)
 }
 
 void PartitionTracker::RemeshMesh(const GridField& field, int iterations, Relaxation relaxation,
-  bool start, bool topology, bool remesh, const ParallelFor& parallelFor)
+  bool start, const ParallelFor& parallelFor)
 {
   // Each process's part with its boundary locked; then, round by round, the strips around the
   // round's processes (the centres: no two touch): the neighbours' vertices within a strip width
   // of a centre's box move to it, which remeshes them with its own boundary locked further out,
   // and the migration by position at the end of the pass gives them back (docs/PARALLEL.md).
   this->Change = MeshChanges();
-  if (!this->RemeshPass(
-        field, iterations, relaxation, start, topology, remesh, parallelFor, nullptr, 0))
-  {
-    return; // nothing changed anywhere: no strips to do either
-  }
+  this->RemeshPass(field, iterations, relaxation, start, parallelFor, nullptr);
   const Decomposition& boxes = this->P->Boxes();
   const int me = this->P->Comm().Rank();
   const double cell = boxes.spacing.minCoeff();
-  // The strip: 4 L for remeshing; for topology change two blocks (a region's reach across a
-  // boundary, within the 16 ghost levels with a stencil to spare).
-  const double strip = std::max(4.0 * std::max(this->T.TargetLength(field), cell),
-    topology ? 2.0 * TopologyOptions().blockSize * cell : 0.0);
-  const int extend = static_cast<int>(std::floor(strip / cell));
+  const double strip = 4.0 * std::max(this->T.TargetLength(field), cell);
   const std::vector<std::vector<int>> rounds = CentreRounds(boxes);
   for (size_t r = 0; rounds.size() > 1 && r < rounds.size(); ++r)
   {
@@ -138,14 +86,12 @@ void PartitionTracker::RemeshMesh(const GridField& field, int iterations, Relaxa
         }
       }
     }
-    this->RemeshPass(field, iterations, relaxation, start, topology, true, parallelFor,
-      &destinations, centre ? extend : -1);
+    this->RemeshPass(field, iterations, relaxation, start, parallelFor, &destinations);
   }
 }
 
-bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxation relaxation,
-  bool start, bool topology, bool remesh, const ParallelFor& parallelFor,
-  const std::vector<int>* destinations, int extend)
+void PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxation relaxation,
+  bool start, const ParallelFor& parallelFor, const std::vector<int>* destinations)
 {
   PartitionedMesh& part = *this->P;
   Communicator& comm = part.Comm();
@@ -179,11 +125,18 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
   // changes only triangles whose corners are all owned: a split or a flip needs both endpoints
   // unlocked (flipLockedEdges off), a collapse removes an unlocked vertex, and relaxation moves
   // unlocked ones; the triangles around an unlocked vertex have no ghost corner.
-  const std::vector<int> depth = GhostDepth(part.Owned(), m.triangles, 1);
+  // (An owned vertex's ring holds every local triangle's edge from it.)
+  const std::vector<char>& owned = part.Owned();
   m.locked.resize(n);
   for (size_t i = 0; i < n; ++i)
   {
-    m.locked[i] = depth[i] <= 1 || s.Stat[i] == VertexStatus::OutsideGrid || !s.X[i].allFinite();
+    bool nextToGhost = false;
+    for (int k = s.Ring.offsets[i]; k < s.Ring.offsets[i + 1] && owned[i]; ++k)
+    {
+      nextToGhost = nextToGhost || !owned[s.Ring.neighbours[k]];
+    }
+    m.locked[i] = !owned[i] || nextToGhost || s.Stat[i] == VertexStatus::OutsideGrid ||
+      !s.X[i].allFinite();
   }
   m.points = std::move(s.X);
   m.ids = part.Ids();
@@ -219,89 +172,12 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
   m.pointChannels.push_back(std::move(status));
   m.cellChannels.push_back({ "input cell", 1, ChannelMode::Parent, std::move(cells) });
 
-  // Topology change first, as in serial, where this process may (TopologyOptions' part).
-  long long events = 0;
-  std::vector<char> active;
-  if (topology)
-  {
-    // As in serial: a mesh most of whose vertices stopped is left as it is (over all processes).
-    long long moving = 0;
-    for (size_t i = 0; i < n; ++i)
-    {
-      moving += part.Owned()[i] &&
-        (s.Stat[i] == VertexStatus::Tracked || s.Stat[i] == VertexStatus::Undetermined);
-    }
-    const std::vector<long long> counts = comm.SumEach({ moving, this->OwnedCount() });
-    if (2 * counts[0] >= counts[1])
-    {
-      TopologyOptions t;
-      t.iso = this->Opt.iso;
-      const double h = field.MeanSpacing();
-      t.coverage =
-        std::max({ 2.0, this->T.TargetLength(field) / h + 1.0, 1.5 * this->StartEdge / h });
-      const auto& box = part.Boxes().boxes[comm.Rank()];
-      const auto& wb = field.WindowBegin();
-      const auto& wd = field.WindowDimensions();
-      // Scan this box (a centre of a strip round: and the strip around it), and replace only
-      // regions whose contour's box lies there too, and in the window 3 points (a stencil) in:
-      // so no two processes put a contour in the same place.
-      for (int a = 0; a < 3; ++a)
-      {
-        const int dims = part.Boxes().dims[a];
-        t.scan[2 * a] = std::max(wb[a], box[2 * a] - extend);
-        t.scan[2 * a + 1] = std::min(wb[a] + wd[a] - 1, box[2 * a + 1] + extend);
-        t.allowed[2 * a] = std::max(t.scan[2 * a], wb[a] == 0 ? 0 : wb[a] + 3);
-        t.allowed[2 * a + 1] =
-          std::min(t.scan[2 * a + 1], wb[a] + wd[a] == dims ? dims - 1 : wb[a] + wd[a] - 1 - 3);
-      }
-      t.fallback = false;
-      const std::int64_t firstNew = m.nextId;
-      const TopologyResult r = extend >= 0
-        ? ChangeTopology(m, field, t, this->Contour, this->Search, parallelFor)
-        : TopologyResult();
-      if (r.Changed())
-      {
-        events = r.regions;
-        active = r.active;
-        Channel& st = m.pointChannels[this->Layout.size() + 5];
-        for (size_t i = 0; i < m.ids.size(); ++i)
-        {
-          if (m.ids[i] >= firstNew)
-          {
-            st.values[i] = static_cast<double>(VertexStatus::Tracked); // on the field's contour
-          }
-        }
-      }
-      const std::vector<long long> found =
-        comm.SumEach({ r.regions, r.offSurface, r.uncovered, r.skipped });
-      this->Change.topologyEvents += static_cast<long>(found[0]);
-      this->Change.detections[0] += static_cast<long>(found[1]);
-      this->Change.detections[1] += static_cast<long>(found[2]);
-      this->Skipped += found[3];
-    }
-  }
-  const bool changedTopology = comm.Sum(events) > 0;
-  if (!changedTopology && !remesh && !start && !destinations)
-  {
-    // Nothing to do anywhere: the state back as it was.
-    s.X = std::move(m.points);
-    const size_t tracker = this->Layout.size();
-    s.Res = std::move(m.pointChannels[tracker + 2].values);
-    s.Det = std::move(m.pointChannels[tracker + 3].values);
-    s.FairDisp = std::move(m.pointChannels[tracker + 4].values);
-    this->T.ImportState(
-      std::move(s), part.LocalTriangles(), this->Opt, this->Length, part.MakeDistribution());
-    return false;
-  }
-
   RemeshOptions options;
   options.targetEdgeLength = this->T.TargetLength(field);
-  options.iterations = events > 0 || changedTopology ? this->Opt.remeshing.initialIterations
-                                                     : iterations;
+  options.iterations = iterations;
   options.relaxation = relaxation;
   options.flipLockedEdges = false;
   options.maxVertices = this->Cap;
-  m.active = std::move(active);
   // A projection the window cannot serve (a long edge's midpoint far off, a vertex that moved
   // out during the step) is refused, as one that finds no surface: counted apart, not as the
   // step's misses (which say that vertices stopped).
@@ -446,6 +322,5 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
   this->Carried = std::move(o.Carried);
   this->T.ImportState(
     std::move(o), part.LocalTriangles(), this->Opt, this->Length, part.MakeDistribution());
-  return true;
 }
 }

@@ -1,6 +1,5 @@
 #include "PartitionTracker.h"
 
-#include "MeshQuality.h"
 #include "SurfaceRecovery.h"
 
 #include <algorithm>
@@ -134,8 +133,7 @@ long long PartitionTracker::OwnedCount() const
 }
 
 bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOptions& options,
-  int ghostCells, const ParallelFor& parallelFor, const NeighbourSearch& search,
-  const RegionContour& contour)
+  int ghostCells, const ParallelFor& parallelFor, const NeighbourSearch& search)
 {
   this->Opt = options;
   this->Stuck = 0;
@@ -146,11 +144,9 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
   this->Refused = 0;
   // Remeshing carries the rest positions and the given arrays with the vertices.
   const bool remeshing = options.remeshing.enabled;
-  const bool changing = remeshing || options.remeshing.topologyChange;
-  this->Contour = contour;
   this->Layout.clear();
   this->Width = 0;
-  if (changing)
+  if (remeshing)
   {
     this->Layout.push_back({ "rest position", 3, ChannelMode::Linear, {} });
     for (const Channel& c : mesh.channels)
@@ -188,7 +184,7 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
     {
       ids.push_back(mesh.ids[k]);
       points.push_back(x);
-      if (changing)
+      if (remeshing)
       {
         carried.insert(carried.end(), 3, 0.0); // the rest position, set below
         for (const Channel& c : mesh.channels)
@@ -267,19 +263,10 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
     ++this->Stuck;
   }
   part.Sync({ Entries(s.X), Entries(s.Stat) });
-  if (changing)
-  {
-    // The projected start is the shape fairing keeps (the remeshed one with remeshing, below).
-    for (size_t i = 0; i < s.X.size(); ++i)
-    {
-      std::copy_n(s.X[i].data(), 3, s.Carried.begin() + i * this->Width);
-    }
-  }
   this->Carried = std::move(s.Carried);
   this->T.ImportState(
     std::move(s), part.LocalTriangles(), options, this->Length, part.MakeDistribution());
-  this->StartEdge = 0.0;
-  if (changing)
+  if (remeshing)
   {
     // Fresh ids above every id of the input (on every process: the whole surface, or the
     // contours' edge keys).
@@ -291,14 +278,7 @@ bool PartitionTracker::Start(const GridField& field, Mesh mesh, const TrackerOpt
     this->IdBase = top + 1;
     // A process's part may grow to the whole mesh's cap (the surface can flow into one box).
     this->Cap = 8 * static_cast<std::size_t>(std::max(1LL, comm.Sum(this->OwnedCount())));
-    if (remeshing)
-    {
-      this->RemeshMesh(field, options.remeshing.initialIterations, Relaxation::All, true, false,
-        true, parallelFor);
-    }
-    // Topology change's coverage reads the start's edge length (this process's median).
-    const double edge = MeasureQuality(this->T.Points(), this->P->LocalTriangles()).edgeMedian;
-    this->StartEdge = std::isfinite(edge) ? edge : 0.0;
+    this->RemeshMesh(field, options.remeshing.initialIterations, Relaxation::All, true, parallelFor);
   }
   return true;
 }
@@ -594,14 +574,13 @@ void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
     this->T.Step(f0, f1, dt, parallelFor, timings);
   }
   this->Change = MeshChanges();
-  const RemeshingOptions& changing = this->Opt.remeshing;
+  const RemeshingOptions& remeshing = this->Opt.remeshing;
   const bool outOfBand =
-    changing.enabled && this->P->Comm().Sum(this->T.OutOfBand(f1) ? 1 : 0) > 0;
-  if (outOfBand || (changing.topologyChange && this->Contour))
+    remeshing.enabled && this->P->Comm().Sum(this->T.OutOfBand(f1) ? 1 : 0) > 0;
+  if (outOfBand)
   {
     PhaseTimer timer(this->Spent, PartitionTimes::Numerics);
-    this->RemeshMesh(f1, changing.stepIterations, Relaxation::Touched, false,
-      changing.topologyChange && this->Contour, outOfBand, parallelFor);
+    this->RemeshMesh(f1, remeshing.stepIterations, Relaxation::Touched, false, parallelFor);
     return;
   }
   TrackerState s;

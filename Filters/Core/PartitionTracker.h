@@ -38,10 +38,9 @@ public:
   /// run does.
   /// With options.remeshing.enabled the start is then remeshed (RemeshMesh below).
   /// False on every process when no process has a point.
-  /// Topology change (options.remeshing.topologyChange) needs `contour`.
+  /// Topology change (options.remeshing.topologyChange) is not distributed: the caller gathers.
   bool Start(const GridField& field, Mesh mesh, const TrackerOptions& options, int ghostCells,
-    const ParallelFor& parallelFor = SerialFor, const NeighbourSearch& search = ExhaustiveSearch,
-    const RegionContour& contour = RegionContour());
+    const ParallelFor& parallelFor = SerialFor, const NeighbourSearch& search = ExhaustiveSearch);
 
   /// One step (MeshTracker::Step on the owned vertices), then the vertices that left this box
   /// move to their new owners. With options.remeshing.enabled, when an edge on any process left
@@ -87,10 +86,6 @@ public:
   /// Remeshings (summed over the processes) in which the remesher refused a process's part
   /// (Remesh.h's RemeshCounts::error: it stayed as it was).
   long long RemeshRefused() const { return this->Refused; }
-  /// Topology regions (summed over the processes, since the start) left as they were: a
-  /// locked vertex in them after the strip rounds too, or a contour beyond the field's window,
-  /// or a fallback (Topology.h) a distributed run does not take.
-  long long TopologySkipped() const { return this->Skipped; }
   /// Remeshing's projections (this process's, since the start) refused because the field's
   /// window could not serve them (not counted as the steps' window misses).
   long long RemeshWindowRefusals() const { return this->WindowRefusals; }
@@ -98,28 +93,22 @@ public:
   /// Remeshes this process's part (Remesh.h, with the tracker's options) where nothing another
   /// process holds can change: the ghosts and the owned vertices next to one are locked (never
   /// moved, collapsed away or on a split or flipped edge; docs/PARALLEL.md), and a vertex
-  /// stopped outside the grid as in a serial run. Then the strips along the boundaries, pair by
-  /// pair of touching boxes (in rounds: each process in one pair per round), by the lower
-  /// process after the upper's vertices in the strip moved to it. New vertices take ids of this
+  /// stopped outside the grid as in a serial run. Then the strips along the boundaries, round by
+  /// round (a colouring of the processes whose boxes touch): each process not a centre of the
+  /// round hands its vertices within 4 L of a centre's box to it, every process remeshes again,
+  /// and the migration by position gives them back. New vertices take ids of this
   /// process's own residue (above every id given so far, in steps of the process count); the
   /// connectivity is then derived again as at the start, the rest lengths from the carried rest
   /// positions as a serial run's after a change. `start`: the start's remeshing (the remeshed
   /// points become the rest and input positions). Collective.
-  /// `topology`: first the topology change (Topology.h) on this process's part, where a region
-  /// and the vertices around it are unlocked and its contour lies in the field's window (else
-  /// left for the strip rounds, or as it is); `remesh`: remesh even where the topology did not
-  /// change (an edge out of band). A pass in which no process changed anything changes nothing.
   void RemeshMesh(const GridField& field, int iterations, Relaxation relaxation, bool start,
-    bool topology, bool remesh, const ParallelFor& parallelFor);
+    const ParallelFor& parallelFor);
 
 private:
   // One pass of RemeshMesh, after moving the owned vertices that have a destination there
   // (destinations: per local vertex, as Migrate's; null: no move, on every process).
-  // True when any process changed its part. extend: the cells around this box where this
-  // process may replace topology regions (-1: none in this pass).
-  bool RemeshPass(const GridField& field, int iterations, Relaxation relaxation, bool start,
-    bool topology, bool remesh, const ParallelFor& parallelFor,
-    const std::vector<int>* destinations, int extend);
+  void RemeshPass(const GridField& field, int iterations, Relaxation relaxation, bool start,
+    const ParallelFor& parallelFor, const std::vector<int>* destinations);
   // The start's pieces.
   void BuildRings(TrackerState& state);
   void BuildNeighbourhoods(TrackerState& state, const NeighbourSearch& search, double radius);
@@ -138,11 +127,8 @@ private:
   std::vector<double> Carried;
   int Width = 0;
   NeighbourSearch Search;
-  RegionContour Contour;
-  double StartEdge = 0.0;
   double Radius = 0.0; // the fit neighbourhoods' (0: none)
   long long Refused = 0;
-  long long Skipped = 0;
   long long WindowRefusals = 0;
   GlobalId IdBase = 0;
   std::size_t Cap = 0;

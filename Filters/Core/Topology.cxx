@@ -149,19 +149,6 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
   std::vector<Vec3> patchPoints;
   std::vector<Triangle> patch;
   std::vector<char> replaced(groups, 0);
-  // A distributed run's part: a group with a locked vertex (a ghost or next to one), or whose
-  // contour's box leaves the field's window, is left as it is.
-  const std::array<int, 6>& allowed = this->Opt.allowed;
-  const bool part = allowed[0] < allowed[1] && allowed[2] < allowed[3] && allowed[4] < allowed[5];
-  std::vector<char> lockedGroup(groups, 0);
-  for (size_t v = 0; part && v < m.locked.size(); ++v)
-  {
-    const int g = m.locked[v] ? group(m.points[v]) : -1;
-    if (g >= 0)
-    {
-      lockedGroup[g] = 1;
-    }
-  }
   for (int g = 0; g < groups; ++g)
   {
     const size_t before = patch.size();
@@ -182,16 +169,6 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
                   extent[2 * a + 1], std::min(blocks.Cells[a], (c[a] + 1) * blocks.Size + 1));
               }
             }
-    }
-    bool outside = false;
-    for (int a = 0; a < 3 && part; ++a)
-    {
-      outside = outside || extent[2 * a] < allowed[2 * a] || extent[2 * a + 1] > allowed[2 * a + 1];
-    }
-    if (part && (outside || lockedGroup[g]))
-    {
-      ++result.skipped;
-      continue;
     }
     std::vector<Vec3> p;
     std::vector<Triangle> t;
@@ -522,11 +499,6 @@ TopologyResult ChangeTopology(SurfaceMesh& mesh, const GridField& field,
       return result;
     }
     region = Dilate(region, blocks);
-  }
-  if (!options.fallback)
-  {
-    ++result.skipped;
-    return result;
   }
   label.assign(blocks.Count(), 0);
   replacement.Apply(blocks, label, 1, true, out, result);

@@ -64,14 +64,6 @@ struct TopologyOptions
   double chordFraction = 0.25;
   double coverage = 2.0; ///< cells: a surface cell with no vertex this near is uncovered
   int retries = 2;       ///< region growths before the global fallback
-  /// A distributed run's part (docs/PARALLEL.md): when `scan` is set (lo < hi along each axis),
-  /// only its cells { i0, i1, j0, j1, k0, k1 } (cells lo <= c < hi) are checked for an uncovered
-  /// surface; a region is replaced only when its contour's box of grid points lies in `allowed`
-  /// (points lo <= p <= hi: the field's window) and none of its vertices is locked; the global
-  /// fallback is not taken (`fallback` false). Unset: the whole grid, as a serial run.
-  std::array<int, 6> scan{ { 0, 0, 0, 0, 0, 0 } };
-  std::array<int, 6> allowed{ { 0, 0, 0, 0, 0, 0 } };
-  bool fallback = true;
 };
 
 struct TopologyResult
@@ -84,9 +76,6 @@ struct TopologyResult
   /// surface.
   long offSurface = 0, uncovered = 0;
   ///@}
-  /// Regions left as they are because they reach beyond options.allowed or hold a locked
-  /// vertex (a distributed run's), and fallbacks not taken (options.fallback false).
-  long skipped = 0;
   /// #V of the new mesh: the contour's vertices and the seams' (to remesh), or empty when
   /// nothing changed.
   std::vector<char> active;

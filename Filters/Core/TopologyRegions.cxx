@@ -21,31 +21,7 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
       marked[b] = 1;
     }
   };
-  // Triangles off the surface (a distributed run's part: those in its scan's cells, whose
-  // stencils its window holds).
-  const bool part = o.scan[0] < o.scan[1] && o.scan[2] < o.scan[3] && o.scan[4] < o.scan[5];
-  const auto scanned = [&](const Vec3& x) {
-    std::array<int, 3> c;
-    if (!part)
-    {
-      return true;
-    }
-    if (!blocks.Cell(x, c))
-    {
-      return false;
-    }
-    const auto& w = field.WindowBegin();
-    const auto& d = field.WindowDimensions();
-    for (int a = 0; a < 3; ++a)
-    {
-      if (c[a] < o.scan[2 * a] || c[a] >= o.scan[2 * a + 1] || c[a] < w[a] + 3 ||
-        c[a] > w[a] + d[a] - 4)
-      {
-        return false;
-      }
-    }
-    return true;
-  };
+  // Triangles off the surface.
   const size_t nf = m.triangles.size();
   std::vector<char> off(nf, 0);
   parallelFor(nf, [&](std::size_t begin, std::size_t end) {
@@ -54,7 +30,7 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
     {
       const Triangle& t = m.triangles[f];
       const Vec3 c = (m.points[t[0]] + m.points[t[1]] + m.points[t[2]]) / 3.0;
-      if (!c.allFinite() || !scanned(c) || !field.Evaluate(c, 1, jet))
+      if (!c.allFinite() || !field.Evaluate(c, 1, jet))
       {
         continue; // outside the grid: the grid's edge is not a disagreement
       }
@@ -100,32 +76,13 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
         for (int i = std::max(0, c[0] - r); i <= std::min(nc[0] - 1, c[0] + r); ++i)
           occupied[cell(i, j, k)] = 1;
   }
-  // The cells to scan (a distributed run's box, else all), and the values of the field's window
-  // (the whole grid in a serial run).
-  std::array<int, 6> scan = { { 0, nc[0], 0, nc[1], 0, nc[2] } };
-  if (o.scan[0] < o.scan[1] && o.scan[2] < o.scan[3] && o.scan[4] < o.scan[5])
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      scan[2 * a] = std::max(scan[2 * a], o.scan[2 * a]);
-      scan[2 * a + 1] = std::min(scan[2 * a + 1], o.scan[2 * a + 1]);
-    }
-  }
   const std::vector<double>& v = field.Values();
-  const auto& d = field.WindowDimensions();
-  const auto& w = field.WindowBegin();
-  for (int a = 0; a < 3; ++a)
-  {
-    // Only cells whose corners the window holds.
-    scan[2 * a] = std::max(scan[2 * a], w[a]);
-    scan[2 * a + 1] = std::min(scan[2 * a + 1], w[a] + d[a] - 1);
-  }
+  const auto& d = field.Dimensions();
   std::vector<char> uncovered(occupied.size(), 0);
-  const int k0 = scan[4], kn = std::max(0, scan[5] - scan[4]);
-  parallelFor(static_cast<std::size_t>(kn), [&](std::size_t begin, std::size_t end) {
-    for (int k = k0 + static_cast<int>(begin); k < k0 + static_cast<int>(end); ++k)
-      for (int j = scan[2]; j < scan[3]; ++j)
-        for (int i = scan[0]; i < scan[1]; ++i)
+  parallelFor(static_cast<std::size_t>(nc[2]), [&](std::size_t begin, std::size_t end) {
+    for (int k = static_cast<int>(begin); k < static_cast<int>(end); ++k)
+      for (int j = 0; j < nc[1]; ++j)
+        for (int i = 0; i < nc[0]; ++i)
         {
           if (occupied[cell(i, j, k)] || blocks.BoundaryCell({ { i, j, k } }))
           {
@@ -134,10 +91,9 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
           int below = 0, above = 0;
           for (int corner = 0; corner < 8; ++corner)
           {
-            const double value = v[static_cast<std::size_t>(i - w[0] + (corner & 1)) +
+            const double value = v[static_cast<std::size_t>(i + (corner & 1)) +
               static_cast<std::size_t>(d[0]) *
-                ((j - w[1] + ((corner >> 1) & 1)) +
-                  static_cast<std::size_t>(d[1]) * (k - w[2] + (corner >> 2)))];
+                ((j + ((corner >> 1) & 1)) + static_cast<std::size_t>(d[1]) * (k + (corner >> 2)))];
             below += value < o.iso;
             above += value >= o.iso;
           }

@@ -18,12 +18,12 @@ result is not the serial one to the bit; the test checks what must hold regardle
   26.5 and 30.3 against 0.7 on the SPH scene; the largest |SurfaceDistance| at most 1.5 times the
   serial's plus a hundredth of a cell);
 - the carried arrays: a linear function of the input position painted on the surface stays that
-  function of each vertex's carried input position (splits interpolate both alike: the difference is never larger than the start's, whose remeshing
+  function of each vertex's carried input position (splits interpolate both alike: the
+  difference is never larger than the start's, whose remeshing
   projects the points and takes them as the input positions), an integer label only takes
   values it had (never blended), texture coordinates stay finite;
-- (topology change is not distributed yet and gathers: TestParallelController checks that; the
-  core's distributed topology pass, PartitionTracker::RemeshMesh with `topology`, is not enabled
-  by the filter: docs/PARALLEL.md.)
+- (topology change is not distributed yet and gathers: TestParallelController checks that; its
+  distributed pass is on branch dist-topology, docs/PARALLEL.md.)
 
 Usage: mpirun -np N pvbatch --symmetric TestParallelRemeshing.py SCENE [SCENE ...]"""
 import os
@@ -79,18 +79,12 @@ def painted_surface(field, t0):
     return surface
 
 
-def tracker_on(field, surface, topology=False, surface_scene=None):
+def tracker_on(field, surface):
     tracker = vtkSurfaceTracker()
     tracker.SetInputConnection(field.GetOutputPort())
     if surface is not None:
         tracker.SetSurfaceData(surface)
     tracker.SetRemeshing(True)
-    tracker.SetTopologyChange(topology)
-    if topology or surface_scene == pu.DROP:
-        # Rigid completion: band flow's warps on the falling drop leave the 16 ghost levels at
-        # some steps (a window miss, reported, also without remeshing), which this test is not
-        # about.
-        tracker.SetVelocityMethod(vtkSurfaceTracker.RIGID_COMPLETION)
     return tracker
 
 
@@ -103,16 +97,6 @@ def linear_error(mesh):
     X = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)[keep]
     D = array(mesh, 'Displacement')[keep]
     return float(np.abs(array(mesh, 'linear')[keep] - (X - D) @ COEFFICIENTS).max())
-
-
-def fresh_components(field, t):
-    """The connected components of the field's own contour at time t."""
-    field.UpdateTimeStep(t)
-    contour = vtkFlyingEdges3D()
-    contour.SetInputData(field.GetOutputDataObject(0))
-    contour.SetValue(0, vtkSurfaceTracker().GetIsoValue())
-    contour.Update()
-    return vtkSurfaceMeshMeasures.CountComponents(contour.GetOutput())
 
 
 def array(mesh, name):
@@ -147,7 +131,7 @@ def check(name, whole, reference, surface, spacing, start_error):
     _, uses = np.unique(edges, axis=0, return_counts=True)
     if (uses > 2).any():
         problems.append('%d edges with more than two triangles' % (uses > 2).sum())
-    if name not in (pu.FLUID, pu.DROP) and (uses == 1).any():
+    if name != pu.FLUID and (uses == 1).any():
         problems.append('%d border edges in a closed mesh' % (uses == 1).sum())
     n, m = len(keep), reference.GetNumberOfPoints()
     if abs(n - m) > 0.2 * m:
@@ -188,7 +172,7 @@ def check(name, whole, reference, surface, spacing, start_error):
                % (n, m, count, angle, serial_angle, d, ds, changed))
     if surface is None:
         return problems, summary
-    # Splits and topology change's transfer interpolate the linear array and the input position
+    # Splits interpolate the linear array and the input position
     # alike, so their relation stays what the start left (whose remeshing projects the points
     # and takes them as the input positions).
     err = linear_error(whole)
@@ -204,8 +188,8 @@ def check(name, whole, reference, surface, spacing, start_error):
     return problems, summary
 
 
-def run(name, field, surface, times, spacing, topology=False):
-    tracker = tracker_on(field, surface, topology, name)
+def run(name, field, surface, times, spacing):
+    tracker = tracker_on(field, surface)
     messages = Messages(tracker)
     tracker.UpdateTimeStep(times[0], rank, ranks, 0)
     # The largest error over the ranks at the start (rank 0 gets every rank's).
@@ -237,21 +221,11 @@ def run(name, field, surface, times, spacing, topology=False):
         append.AddInputData(other)
     append.Update()
     whole = append.GetOutput()
-    serial = tracker_on(field, surface, topology, name)
+    serial = tracker_on(field, surface)
     serial.UpdateTimeStep(times[-1])
     problems, summary = check(name, whole, serial.GetOutput(), surface, spacing, max(start))
-    if topology:
-        fields = fresh_components(field, times[-1])
-        if vtkSurfaceMeshMeasures.CountComponents(serial.GetOutput()) != fields:
-            problems.append('the serial run has not the field\'s %d components' % fields)
-        fd = whole.GetFieldData()
-        events = int(vtk_to_numpy(fd.GetArray('TopologyEvents')).sum())
-        if events == 0:
-            problems.append('no topology event')
-        summary += ', %d topology events, the field %d components' % (events, fields)
-    print('%s, %s, %s, %d ranks, pieces of %s points: %s: %s'
-          % (name, 'remeshing and topology change' if topology else 'remeshing',
-             'contoured start' if surface is None else 'painted surface', ranks,
+    print('%s, remeshing, %s, %d ranks, pieces of %s points: %s: %s'
+          % (name, 'contoured start' if surface is None else 'painted surface', ranks,
              '+'.join(map(str, sizes)), summary,
              'FAILED: ' + '; '.join(problems) if problems else 'invariants hold'))
     failures.extend('%s: %s' % (name, p) for p in problems)
@@ -259,10 +233,10 @@ def run(name, field, surface, times, spacing, topology=False):
 
 for name in sys.argv[1:]:
     folder = os.path.join(base, 'parallel-remeshing-%s-np%d' % (name, ranks))
-    if rank == 0 and name not in (pu.FLUID, pu.DROP):
+    if rank == 0 and name != pu.FLUID:
         pu.write_series(name, folder)
     controller.Barrier()
-    pvd = pu.fluid_series(name) if name in (pu.FLUID, pu.DROP) else os.path.join(folder, 'field.pvd')
+    pvd = pu.fluid_series() if name == pu.FLUID else os.path.join(folder, 'field.pvd')
     reader = vtkPVDReader()
     reader.SetFileName(pvd)
     reader.UpdateInformation()

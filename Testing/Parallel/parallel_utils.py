@@ -27,19 +27,10 @@ SCENES = {
 # of the plugin's particle test.
 FLUID = 'fluid'
 FLUID_FIELD = dict(DefaultRadius=0.03, Threshold=0.4, SampleSpacing=0.01)
-# A drop falling into a pool (Testing/Data/Fluids/tinydrop, 324 particles, 11 frames; it touches
-# the pool at t = 0.12), with the same field: the scene of topology change (the container is
-# longest along z, so the first piece boundary cuts across z, between the drop and the pool).
-DROP = 'drop'
 
 
-def fluid_series(name=FLUID):
-    folder = 'tinydrop' if name == DROP else 'tiny'
-    return os.path.join(os.environ['SURFACETRACKING_DATA'], 'Fluids', folder, 'particles.pvd')
-
-
-def particle_series(pvd):
-    return pvd in (fluid_series(FLUID), fluid_series(DROP))
+def fluid_series():
+    return os.path.join(os.environ['SURFACETRACKING_DATA'], 'Fluids', 'tiny', 'particles.pvd')
 
 STATUS_NAMES = {0: 'tracked', 1: 'outside grid', 2: 'degenerate', 3: 'undetermined'}
 
@@ -48,13 +39,13 @@ def write_series(name, folder):
     """The scene's field as folder/field.pvd + frame_NNN.vti (inline binary: VTK 9.2's XML readers
     cannot read appended data with Debian 12's expat); returns the .pvd path and the times. The
     fluid scene is the particle series as it is."""
-    if name in (FLUID, DROP):
+    if name == FLUID:
         from paraview.modules.vtkPVVTKExtensionsIOCore import vtkPVDReader
         from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
         reader = vtkPVDReader()
-        reader.SetFileName(fluid_series(name))
+        reader.SetFileName(fluid_series())
         reader.UpdateInformation()
-        return fluid_series(name), list(reader.GetOutputInformation(0).Get(SDDP.TIME_STEPS()))
+        return fluid_series(), list(reader.GetOutputInformation(0).Get(SDDP.TIME_STEPS()))
     kind, frames, revolutions, dims = SCENES[name]
     scene = vtkPaperSceneSource()
     scene.SetScene(kind)
@@ -120,7 +111,7 @@ def serial_reference(pvd, t, method=None):
 def field_of(reader, pvd):
     """The field a series' reader gives: itself, or for the particle series the Metaball Field
     on it (plain VTK)."""
-    if not particle_series(pvd):
+    if pvd != fluid_series():
         return reader
     field = vtkMetaballField()
     field.SetInputConnection(reader.GetOutputPort())
