@@ -3,7 +3,6 @@
 #include "PartitionTracker.h"
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <numeric>
 
@@ -11,49 +10,6 @@ namespace surftrack
 {
 namespace
 {
-// Per local vertex: the number of edges to the nearest ghost (INT_MAX beyond `depth`), over the
-// local triangles.
-std::vector<int> GhostDepth(const std::vector<char>& owned,
-  const std::vector<std::array<int, 3>>& triangles, int depth)
-{
-  const size_t n = owned.size();
-  std::vector<std::vector<int>> adjacent(n);
-  for (const auto& t : triangles)
-  {
-    for (int e = 0; e < 3; ++e)
-    {
-      adjacent[t[e]].push_back(t[(e + 1) % 3]);
-      adjacent[t[(e + 1) % 3]].push_back(t[e]);
-    }
-  }
-  std::vector<int> d(n, INT_MAX), front;
-  for (size_t i = 0; i < n; ++i)
-  {
-    if (!owned[i])
-    {
-      d[i] = 0;
-      front.push_back(static_cast<int>(i));
-    }
-  }
-  for (int level = 1; level <= depth && !front.empty(); ++level)
-  {
-    std::vector<int> next;
-    for (int i : front)
-    {
-      for (int j : adjacent[i])
-      {
-        if (d[j] == INT_MAX)
-        {
-          d[j] = level;
-          next.push_back(j);
-        }
-      }
-    }
-    front.swap(next);
-  }
-  return d;
-}
-
 void PushVec3(std::vector<double>& values, const Vec3& x)
 {
   values.insert(values.end(), x.data(), x.data() + 3);
@@ -189,11 +145,18 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
   // changes only triangles whose corners are all owned: a split or a flip needs both endpoints
   // unlocked (flipLockedEdges off), a collapse removes an unlocked vertex, and relaxation moves
   // unlocked ones; the triangles around an unlocked vertex have no ghost corner.
-  const std::vector<int> depth = GhostDepth(part.Owned(), m.triangles, 1);
+  // (An owned vertex's ring holds every local triangle's edge from it.)
+  const std::vector<char>& owned = part.Owned();
   m.locked.resize(n);
   for (size_t i = 0; i < n; ++i)
   {
-    m.locked[i] = depth[i] <= 1 || s.Stat[i] == VertexStatus::OutsideGrid || !s.X[i].allFinite();
+    bool nextToGhost = false;
+    for (int k = s.Ring.offsets[i]; k < s.Ring.offsets[i + 1] && owned[i]; ++k)
+    {
+      nextToGhost = nextToGhost || !owned[s.Ring.neighbours[k]];
+    }
+    m.locked[i] = !owned[i] || nextToGhost || s.Stat[i] == VertexStatus::OutsideGrid ||
+      !s.X[i].allFinite();
   }
   m.points = std::move(s.X);
   m.ids = part.Ids();

@@ -2,20 +2,22 @@
 vtkSurfaceTracker with Remeshing on (band flow, the default method) asks for its piece; rank 0
 appends the pieces and checks them against a serial run of its own. Remeshing runs in another
 order than in serial (each process first remeshes its part with its boundary locked, then the
-strips along the boundaries are remeshed pair by pair of processes; docs/PARALLEL.md), so the
+strips along the boundaries round by round, one process each, and with topology change the
+regions wider than a strip each by one process, sent the field around them; docs/PARALLEL.md), so the
 result is not the serial one to the bit; the test checks what must hold regardless:
 
-- every rank tracked distributed, without a warning or an error, and remeshed (splits, collapses
-  or flips counted in the field data);
+- every rank tracked distributed, without a warning or an error (on the drop, the two warnings
+  that say why a step differs from serial are accepted, see run()), and remeshed (splits,
+  collapses or flips counted in the field data);
 - nothing duplicated or lost: the owned points' TrackedPointId values are unique over the ranks,
   every triangle's corners are owned points of some rank, no edge has more than two triangles,
   and the closed scenes' meshes are closed;
 - the connected components as the serial run's, the vertex count within 20 % of it (measured:
-  within 4 % on the rotation and translation, 1783 and 1794 against 2056 on the SPH scene at 2
+  within 3 % on the rotation and translation, 1772 and 1707 against 2056 on the SPH scene at 2
   and 3 ranks);
 - triangle quality and distance to the surface near the serial run's (min-angle 1st percentile
-  at most 2 degrees lower: measured 39.0-42.5 against 40.0-40.1 on the rotation and translation,
-  26.5 and 30.3 against 0.7 on the SPH scene; the largest |SurfaceDistance| at most 1.5 times the
+  at most 2 degrees lower: measured 40.1-42.7 against 40.0-40.1 on the rotation and translation,
+  30.8 and 23.8 against 0.7 on the SPH scene; the largest |SurfaceDistance| at most 1.5 times the
   serial's plus a hundredth of a cell);
 - the carried arrays: a linear function of the input position painted on the surface stays that
   function of each vertex's carried input position (splits and topology change's transfer
