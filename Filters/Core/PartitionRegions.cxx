@@ -24,26 +24,30 @@ Box Clamp(const Box& b, const std::array<int, 3>& dims)
   return c;
 }
 
-Box Intersection(const Box& p, const Box& q)
+// The box of lower(p's, q's) to upper(p's, q's) bounds along each axis.
+template <typename Lower, typename Upper>
+Box Combine(const Box& p, const Box& q, const Lower& lower, const Upper& upper)
 {
   Box c;
   for (int a = 0; a < 3; ++a)
   {
-    c[2 * a] = std::max(p[2 * a], q[2 * a]);
-    c[2 * a + 1] = std::min(p[2 * a + 1], q[2 * a + 1]);
+    c[2 * a] = lower(p[2 * a], q[2 * a]);
+    c[2 * a + 1] = upper(p[2 * a + 1], q[2 * a + 1]);
   }
   return c;
 }
 
+const auto Smaller = [](int u, int v) { return std::min(u, v); };
+const auto Larger = [](int u, int v) { return std::max(u, v); };
+
+Box Intersection(const Box& p, const Box& q)
+{
+  return Combine(p, q, Larger, Smaller);
+}
+
 Box Hull(const Box& p, const Box& q)
 {
-  Box c;
-  for (int a = 0; a < 3; ++a)
-  {
-    c[2 * a] = std::min(p[2 * a], q[2 * a]);
-    c[2 * a + 1] = std::max(p[2 * a + 1], q[2 * a + 1]);
-  }
-  return c;
+  return Combine(p, q, Smaller, Larger);
 }
 
 bool Empty(const Box& b)
