@@ -126,6 +126,11 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
       Entries(s.Stat), { s.Carried.data(), static_cast<size_t>(this->Width) * sizeof(double) } });
     this->Carried = std::move(s.Carried);
   }
+  else if (this->Width > 0)
+  {
+    // The ghosts' carried arrays (a step's migration leaves them undefined: only this reads them).
+    part.Sync({ { this->Carried.data(), static_cast<size_t>(this->Width) * sizeof(double) } });
+  }
   const size_t n = part.Ids().size();
   const size_t width = static_cast<size_t>(this->Width);
 

@@ -608,14 +608,9 @@ void PartitionTracker::Step(const GridField& f0, const GridField& f1, double dt,
     this->Stuck += this->P->Migrate(s);
     PhaseTimer timer(this->Spent, PartitionTimes::Import);
     // The new ghosts' entries: the next step reads ghost positions before its first exchange (the
-    // mesh normals of the searches).
-    std::vector<VertexArray> arrays = { Entries(s.X), Entries(s.V), Entries(s.Res),
-      Entries(s.Det), Entries(s.FairDisp), Entries(s.Stat) };
-    if (this->Width > 0)
-    {
-      arrays.push_back({ s.Carried.data(), static_cast<size_t>(this->Width) * sizeof(double) });
-    }
-    this->P->Sync(arrays);
+    // mesh normals of the searches); the carried arrays' only when the mesh changes (RemeshPass).
+    this->P->Sync({ Entries(s.X), Entries(s.V), Entries(s.Res), Entries(s.Det),
+      Entries(s.FairDisp), Entries(s.Stat) });
     this->Carried = std::move(s.Carried);
     this->T.ImportState(std::move(s), this->P->LocalTriangles(), this->Opt, this->Length,
       this->P->MakeDistribution());

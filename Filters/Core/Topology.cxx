@@ -152,7 +152,7 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
   // A distributed run's part: a group with a locked vertex (a ghost or next to one), or whose
   // contour's box leaves the field's window, is left as it is.
   const std::array<int, 6>& allowed = this->Opt.allowed;
-  const bool part = allowed[0] < allowed[1] && allowed[2] < allowed[3] && allowed[4] < allowed[5];
+  const bool part = TopologyOptions::IsSet(allowed);
   std::vector<char> lockedGroup(groups, 0);
   for (size_t v = 0; part && v < m.locked.size(); ++v)
   {

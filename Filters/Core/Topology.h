@@ -72,6 +72,11 @@ struct TopologyOptions
   std::array<int, 6> scan{ { 0, 0, 0, 0, 0, 0 } };
   std::array<int, 6> allowed{ { 0, 0, 0, 0, 0, 0 } };
   bool fallback = true;
+  /// Whether a box of `scan`'s or `allowed`'s kind is set (lo < hi along each axis).
+  static bool IsSet(const std::array<int, 6>& b)
+  {
+    return b[0] < b[1] && b[2] < b[3] && b[4] < b[5];
+  }
 };
 
 struct TopologyResult

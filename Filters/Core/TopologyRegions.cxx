@@ -23,7 +23,9 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
   };
   // Triangles off the surface (a distributed run's part: those in its scan's cells, whose
   // stencils its window holds).
-  const bool part = o.scan[0] < o.scan[1] && o.scan[2] < o.scan[3] && o.scan[4] < o.scan[5];
+  const bool part = TopologyOptions::IsSet(o.scan);
+  const auto& wb = field.WindowBegin();
+  const auto& wd = field.WindowDimensions();
   const auto scanned = [&](const Vec3& x) {
     std::array<int, 3> c;
     if (!part)
@@ -34,12 +36,10 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
     {
       return false;
     }
-    const auto& w = field.WindowBegin();
-    const auto& d = field.WindowDimensions();
     for (int a = 0; a < 3; ++a)
     {
-      if (c[a] < o.scan[2 * a] || c[a] >= o.scan[2 * a + 1] || c[a] < w[a] + 3 ||
-        c[a] > w[a] + d[a] - 4)
+      if (c[a] < o.scan[2 * a] || c[a] >= o.scan[2 * a + 1] || c[a] < wb[a] + 3 ||
+        c[a] > wb[a] + wd[a] - 4)
       {
         return false;
       }
@@ -103,7 +103,7 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
   // The cells to scan (a distributed run's box, else all), and the values of the field's window
   // (the whole grid in a serial run).
   std::array<int, 6> scan = { { 0, nc[0], 0, nc[1], 0, nc[2] } };
-  if (o.scan[0] < o.scan[1] && o.scan[2] < o.scan[3] && o.scan[4] < o.scan[5])
+  if (part)
   {
     for (int a = 0; a < 3; ++a)
     {
@@ -112,8 +112,8 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
     }
   }
   const std::vector<double>& v = field.Values();
-  const auto& d = field.WindowDimensions();
-  const auto& w = field.WindowBegin();
+  const auto& d = wd;
+  const auto& w = wb;
   for (int a = 0; a < 3; ++a)
   {
     // Only cells whose corners the window holds.

@@ -10,23 +10,19 @@ Usage: mpirun -np N pvbatch --symmetric TestParallelController.py SCENE [SCENE .
 import os
 import shutil
 import sys
-import tempfile
 
 from paraview.modules.vtkPVVTKExtensionsIOCore import vtkPVDReader
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData
-from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
 import parallel_utils as pu
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'Python'))
 from tracking_test_utils import Messages  # noqa: E402
 from surfacetracking import vtkSurfaceTracker
 
-controller = vtkMultiProcessController.GetGlobalController()
-assert controller is not None and controller.IsA('vtkMPIController'), 'needs pvbatch under MPI'
-rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
-base = os.environ.get('SURFACETRACKING_TEST_OUTPUT', tempfile.gettempdir())
+controller, rank, ranks = pu.mpi_controller()
+base = pu.output_base()
 TAG = 4711
 failures = []
 

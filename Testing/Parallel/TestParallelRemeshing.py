@@ -31,7 +31,6 @@ result is not the serial one to the bit; the test checks what must hold regardle
 Usage: mpirun -np N pvbatch --symmetric TestParallelRemeshing.py SCENE [SCENE ...]"""
 import os
 import sys
-import tempfile
 
 import numpy as np
 from paraview.modules.vtkPVVTKExtensionsIOCore import vtkPVDReader
@@ -40,17 +39,14 @@ from vtkmodules.vtkCommonCore import VTK_INT, vtkDoubleArray
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
 from vtkmodules.vtkFiltersCore import vtkAppendPolyData, vtkFlyingEdges3D
-from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
 import parallel_utils as pu
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), '..', 'Python'))
 from tracking_test_utils import Messages  # noqa: E402
 from surfacetracking import vtkSurfaceTracker, vtkSurfaceMeshMeasures
 
-controller = vtkMultiProcessController.GetGlobalController()
-assert controller is not None and controller.IsA('vtkMPIController'), 'needs pvbatch under MPI'
-rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
-base = os.environ.get('SURFACETRACKING_TEST_OUTPUT', tempfile.gettempdir())
+controller, rank, ranks = pu.mpi_controller()
+base = pu.output_base()
 TAG = 4712
 COEFFICIENTS = np.array([0.7, -0.3, 0.2])
 failures = []

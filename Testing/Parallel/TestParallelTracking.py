@@ -22,7 +22,7 @@ import parallel_utils as pu
 LoadPlugin(os.environ['SURFACETRACKING_PLUGIN'], remote=False, ns=globals())
 controller = vtkMultiProcessController.GetGlobalController()
 ranks = controller.GetNumberOfProcesses() if controller else 1
-base = os.environ.get('SURFACETRACKING_TEST_OUTPUT', tempfile.gettempdir())
+base = pu.output_base()
 failures = []
 
 for name in sys.argv[1:]:

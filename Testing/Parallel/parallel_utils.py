@@ -8,6 +8,7 @@ mode: the longest axis first) cuts the first piece boundary across x, the direct
 move in: the rotation turns the blob across it, the translation carries the ball through it, the
 dam break's water runs along x."""
 import os
+import tempfile
 
 import numpy as np
 from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -31,6 +32,19 @@ FLUID_FIELD = dict(DefaultRadius=0.03, Threshold=0.4, SampleSpacing=0.01)
 # the pool at t = 0.12), with the same field: the scene of topology change (the container is
 # longest along z, so the first piece boundary cuts across z, between the drop and the pool).
 DROP = 'drop'
+
+
+def mpi_controller():
+    """The global controller of pvbatch under MPI, this process's rank and the process count."""
+    from vtkmodules.vtkParallelCore import vtkMultiProcessController
+    controller = vtkMultiProcessController.GetGlobalController()
+    assert controller is not None and controller.IsA('vtkMPIController'), 'needs pvbatch under MPI'
+    return controller, controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
+
+
+def output_base():
+    """Where the tests write (ctest's SURFACETRACKING_TEST_OUTPUT, else the temporary folder)."""
+    return os.environ.get('SURFACETRACKING_TEST_OUTPUT', tempfile.gettempdir())
 
 
 def fluid_series(name=FLUID):
