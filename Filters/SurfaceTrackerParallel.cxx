@@ -393,6 +393,7 @@ std::string DistributedRun::Step(const GridField& f0, const GridField& f1, doubl
   const long long misses = this->TakeMisses();
   const long long lost = this->Run->Stranded() - stranded;
   std::string report;
+  const auto add = [&](const std::string& text) { report += (report.empty() ? "" : "; ") + text; };
   const RemeshingOptions& changing = this->Run->Tracker().Options().remeshing;
   if (changing.enabled || changing.topologyChange)
   {
@@ -400,30 +401,29 @@ std::string DistributedRun::Step(const GridField& f0, const GridField& f1, doubl
     report = CapWarning(this->Changes.back(), time);
     if (this->Run->RemeshRefused() > refused)
     {
-      report += std::string(report.empty() ? "" : "; ") + "distributed remeshing, step to time " +
-        std::to_string(time) + ": the remesher refused the part of " +
-        std::to_string(this->Run->RemeshRefused() - refused) +
-        " processes (left as they were)";
+      add("distributed remeshing, step to time " + std::to_string(time) +
+        ": the remesher refused the part of " +
+        std::to_string(this->Run->RemeshRefused() - refused) + " processes (left as they were)");
     }
     if (this->Run->TopologyUndone() > undone)
     {
-      report += std::string(report.empty() ? "" : "; ") + "distributed topology change, step to time " +
-        std::to_string(time) + ": " + std::to_string(this->Run->TopologyUndone() - undone) +
-        " regions where the mesh and the field disagree reach beyond every process's " +
-        std::to_string(DistributedGhostLevels) +
-        " ghost levels and were left as they were for this step (a serial run replaces them; with "
-        "fewer processes the boxes and their windows are larger)";
+      add("distributed topology change, step to time " + std::to_string(time) + ": " +
+        std::to_string(this->Run->TopologyUndone() - undone) +
+        " regions where the mesh and the field disagree have vertices on processes that are not "
+        "the neighbours of the one that would replace them, and were left as they were for this "
+        "step (a serial run replaces them; with fewer processes the boxes are larger)");
     }
   }
-  if (misses == 0 && lost == 0)
+  if (misses > 0 || lost > 0)
   {
-    return report;
+    add("distributed tracking, step to time " + std::to_string(time) + ": " +
+      std::to_string(misses) + " field evaluations fell outside their process's " +
+      std::to_string(DistributedGhostLevels) + " ghost levels and " + std::to_string(lost) +
+      " vertices or ghosts lay beyond the neighbouring processes (vertices moving several cells "
+      "in one step): those vertices stopped for the step, and the result differs from a serial "
+      "run");
   }
-  return report + (report.empty() ? "" : "; ") + "distributed tracking, step to time " + std::to_string(time) + ": " +
-    std::to_string(misses) + " field evaluations fell outside their process's " +
-    std::to_string(DistributedGhostLevels) + " ghost levels and " + std::to_string(lost) +
-    " vertices or ghosts lay beyond the neighbouring processes (vertices moving several cells in "
-    "one step): those vertices stopped for the step, and the result differs from a serial run";
+  return report;
 }
 
 PartitionTracker::Output DistributedRun::Output(const GridField& field)
