@@ -142,18 +142,20 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
       bandOf[j] = 0;
     }
   }
-  // Each sample's slot in the per-sample arrays: its index among the samples, or distributed its
-  // vertex index (a ghost sample's entries are synced as vertex arrays from its owner, which
-  // computes them).
+  // Each sample's slot in the per-sample arrays: its index among the samples (distributed, a
+  // ghost sample's entries are synced from its owner, which computes them, through bandOf).
   for (size_t j = 0; j < n; ++j)
   {
     if (bandOf[j] == 0)
     {
-      bandOf[j] = static_cast<int>(distributed ? j : samples.size());
+      bandOf[j] = static_cast<int>(samples.size());
       samples.push_back(static_cast<int>(j));
     }
   }
-  const size_t slots = distributed ? n : samples.size();
+  const size_t slots = samples.size();
+  const auto bySample = [&](auto& values, std::size_t entries = 1) {
+    return VertexArray{ values.data(), entries * sizeof(values[0]), bandOf.data() };
+  };
   const auto computed = [&](std::size_t q) { return distribution.Owns(samples[q]); };
   const int K = std::max(options.bandPoints, 0);
   const int m = 2 * K + 1;
@@ -245,11 +247,11 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
       if (distributed)
       {
         const std::size_t points = static_cast<std::size_t>(m);
-        std::vector<VertexArray> arrays{ { rows.data(), points * sizeof(Row) } };
+        std::vector<VertexArray> arrays{ bySample(rows, points) };
         if (it == 0)
         {
-          arrays.push_back(Entries(bands));
-          arrays.push_back({ P.data(), points * sizeof(Vec3) });
+          arrays.push_back(bySample(bands));
+          arrays.push_back(bySample(P, points));
         }
         distribution.Sync(arrays);
       }
@@ -339,7 +341,7 @@ void BandDisplacements(const GridField& f0, const GridField& f1, const std::vect
       }
     }
     // The ghost samples' fits, for the means at the owned vertices.
-    distribution.Sync({ Entries(current), Entries(residual), Entries(determinacy) });
+    distribution.Sync({ bySample(current), bySample(residual), bySample(determinacy) });
   };
   if (options.coarseSigma > 0.0 && options.coarseIterations > 0)
   {

@@ -22,11 +22,14 @@ inline void SerialFor(std::size_t n, const std::function<void(std::size_t, std::
 }
 
 /// One per-vertex array of an exchange between processes: vertex i's entry is the `bytes` bytes
-/// at data + i * bytes (a trivially copyable element type).
+/// at data + i * bytes (a trivially copyable element type), or with `slots` (one per vertex) at
+/// data + slots[i] * bytes: a compact array of some vertices only (slots[i] < 0: vertex i has no
+/// entry; an owner sends zero bytes for it, a ghost drops what it receives).
 struct VertexArray
 {
   void* data;
   std::size_t bytes;
+  const int* slots = nullptr;
 };
 template <typename T>
 VertexArray Entries(std::vector<T>& values)

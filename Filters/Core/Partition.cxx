@@ -266,45 +266,67 @@ void PartitionedMesh::LocalConnectivity(TrackerState& state, const Previous* pre
       now[j] = this->Local(previous->ids[j]);
     }
   }
-  auto addRing = [&](int e, int j) {
-    if (j >= 0)
+  // Owned vertex o's list [begin, end) of global list ids (values: the rest lengths or weights)
+  // into local indices and values, the entries that are not local dropped. Through its old local
+  // list when that holds them all (an owned vertex that stayed): the new indices of the old ones,
+  // and the values in one block when every entry is still local.
+  auto add = [&](int o, int begin, int end, const std::vector<GlobalId>& ids,
+               const std::vector<double>& values, const std::vector<int>* oldOffsets,
+               const std::vector<int>* oldList, std::vector<int>& list,
+               std::vector<double>& listValues) {
+    const int p = previous ? previous->index[o] : -1;
+    if (p >= 0 && (*oldOffsets)[p + 1] - (*oldOffsets)[p] == end - begin)
     {
-      ring.neighbours.push_back(j);
-      ring.restLengths.push_back(t.restLengths[e]);
+      const size_t base = list.size();
+      list.resize(base + static_cast<size_t>(end - begin));
+      const int* from = oldList->data() + (*oldOffsets)[p];
+      bool all = true;
+      for (int e = 0; e < end - begin; ++e)
+      {
+        const int j = now[from[e]];
+        list[base + e] = j;
+        all = all && j >= 0;
+      }
+      if (all)
+      {
+        listValues.insert(listValues.end(), values.begin() + begin, values.begin() + end);
+        return;
+      }
+      list.resize(base);
+      for (int e = begin; e < end; ++e)
+      {
+        const int j = now[from[e - begin]];
+        if (j >= 0)
+        {
+          list.push_back(j);
+          listValues.push_back(values[e]);
+        }
+      }
+      return;
+    }
+    for (int e = begin; e < end; ++e)
+    {
+      const int j = this->Local(ids[e]);
+      if (j >= 0)
+      {
+        list.push_back(j);
+        listValues.push_back(values[e]);
+      }
     }
   };
-  auto addNear = [&](int e, int j) {
-    if (j >= 0)
-    {
-      near.samples.push_back(j);
-      near.weights.push_back(t.nearWeights[e]);
-    }
-  };
+  const std::vector<int>* oldRingOffsets = previous ? &previous->ring.offsets : nullptr;
+  const std::vector<int>* oldRing = previous ? &previous->ring.neighbours : nullptr;
+  const std::vector<int>* oldNearOffsets = previous ? &previous->near.offsets : nullptr;
+  const std::vector<int>* oldNear = previous ? &previous->near.samples : nullptr;
   int o = 0; // owned vertices in order
   for (size_t i = 0; i < n; ++i)
   {
     if (this->Own[i])
     {
-      const int r0 = t.ringOffsets[o], r1 = t.ringOffsets[o + 1];
-      const int n0 = t.nearOffsets[o], n1 = t.nearOffsets[o + 1];
-      if (!previous ||
-        !ThroughOldList(previous->index, o, r0, r1, previous->ring.offsets,
-          previous->ring.neighbours, [&](int e, int j) { addRing(e, now[j]); }))
-      {
-        for (int e = r0; e < r1; ++e)
-        {
-          addRing(e, this->Local(t.ringIds[e]));
-        }
-      }
-      if (!previous ||
-        !ThroughOldList(previous->index, o, n0, n1, previous->near.offsets, previous->near.samples,
-          [&](int e, int j) { addNear(e, now[j]); }))
-      {
-        for (int e = n0; e < n1; ++e)
-        {
-          addNear(e, this->Local(t.nearIds[e]));
-        }
-      }
+      add(o, t.ringOffsets[o], t.ringOffsets[o + 1], t.ringIds, t.restLengths, oldRingOffsets,
+        oldRing, ring.neighbours, ring.restLengths);
+      add(o, t.nearOffsets[o], t.nearOffsets[o + 1], t.nearIds, t.nearWeights, oldNearOffsets,
+        oldNear, near.samples, near.weights);
       ++o;
     }
     ring.offsets[i + 1] = static_cast<int>(ring.neighbours.size());
@@ -437,9 +459,11 @@ void PartitionedMesh::Sync(const std::vector<VertexArray>& arrays)
     Writer out(send[k]);
     for (const VertexArray& a : arrays)
     {
+      const std::vector<char> none(a.slots ? a.bytes : 0, 0);
       for (int i : this->SendTo[k])
       {
-        out.Bytes(static_cast<const char*>(a.data) + i * a.bytes, a.bytes);
+        const int e = a.slots ? a.slots[i] : i;
+        out.Bytes(e >= 0 ? static_cast<const char*>(a.data) + e * a.bytes : none.data(), a.bytes);
       }
     }
   }
@@ -449,9 +473,11 @@ void PartitionedMesh::Sync(const std::vector<VertexArray>& arrays)
     Reader in(recv[k]);
     for (const VertexArray& a : arrays)
     {
+      std::vector<char> dropped(a.slots ? a.bytes : 0);
       for (int i : this->ReceiveFrom[k])
       {
-        in.Bytes(static_cast<char*>(a.data) + i * a.bytes, a.bytes);
+        const int e = a.slots ? a.slots[i] : i;
+        in.Bytes(e >= 0 ? static_cast<char*>(a.data) + e * a.bytes : dropped.data(), a.bytes);
       }
     }
   }
