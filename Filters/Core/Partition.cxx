@@ -90,8 +90,62 @@ void PartitionedMesh::SetOwned(
   this->Topo = Connectivity();
   this->Topo.ringOffsets.assign(this->Gid.size() + 1, 0);
   this->Topo.nearOffsets.assign(this->Gid.size() + 1, 0);
+  this->Record.clear();
+  this->Recorded = false;
+  this->DeadEntries = 0;
   this->SendTo.assign(this->Neighbours.size(), {});
   this->ReceiveFrom.assign(this->Neighbours.size(), {});
+}
+
+void PartitionedMesh::SetConnectivity(Connectivity connectivity)
+{
+  this->Topo = std::move(connectivity);
+  this->Record.clear();
+  this->Recorded = false;
+  this->DeadEntries = 0;
+}
+
+void PartitionedMesh::Compacted(Connectivity& out) const
+{
+  const Connectivity& t = this->Topo;
+  out.ringOffsets.assign(1, 0);
+  out.nearOffsets.assign(1, 0);
+  out.ringIds.clear();
+  out.restLengths.clear();
+  out.nearIds.clear();
+  out.nearWeights.clear();
+  out.radius = t.radius;
+  const size_t dead = this->DeadEntries;
+  out.ringIds.reserve(t.ringIds.size() > dead ? t.ringIds.size() - dead : 0);
+  out.restLengths.reserve(out.ringIds.capacity());
+  out.nearIds.reserve(t.nearIds.size() > dead ? t.nearIds.size() - dead : 0);
+  out.nearWeights.reserve(out.nearIds.capacity());
+  const int owned = this->OwnedRecords();
+  for (int o = 0; o < owned; ++o)
+  {
+    const int r = this->RecordOf(o);
+    const int r0 = t.ringOffsets[r], r1 = t.ringOffsets[r + 1];
+    const int n0 = t.nearOffsets[r], n1 = t.nearOffsets[r + 1];
+    out.ringIds.insert(out.ringIds.end(), t.ringIds.begin() + r0, t.ringIds.begin() + r1);
+    out.restLengths.insert(
+      out.restLengths.end(), t.restLengths.begin() + r0, t.restLengths.begin() + r1);
+    out.nearIds.insert(out.nearIds.end(), t.nearIds.begin() + n0, t.nearIds.begin() + n1);
+    out.nearWeights.insert(
+      out.nearWeights.end(), t.nearWeights.begin() + n0, t.nearWeights.begin() + n1);
+    out.ringOffsets.push_back(static_cast<int>(out.ringIds.size()));
+    out.nearOffsets.push_back(static_cast<int>(out.nearIds.size()));
+  }
+}
+
+PartitionedMesh::Connectivity PartitionedMesh::GetConnectivity() const
+{
+  if (!this->Recorded)
+  {
+    return this->Topo;
+  }
+  Connectivity out;
+  this->Compacted(out);
+  return out;
 }
 
 namespace
@@ -153,11 +207,12 @@ std::vector<GlobalId> PartitionedMesh::NeededGhosts(
       needed.push_back(previous->ids[j]);
     }
   };
-  const int owned = static_cast<int>(t.ringOffsets.size()) - 1;
+  const int owned = this->OwnedRecords();
   for (int o = 0; o < owned; ++o)
   {
-    const int r0 = t.ringOffsets[o], r1 = t.ringOffsets[o + 1];
-    const int n0 = t.nearOffsets[o], n1 = t.nearOffsets[o + 1];
+    const int r = this->RecordOf(o);
+    const int r0 = t.ringOffsets[r], r1 = t.ringOffsets[r + 1];
+    const int n0 = t.nearOffsets[r], n1 = t.nearOffsets[r + 1];
     if (!previous ||
       !ThroughOldList(
         previous->index, o, r0, r1, previous->ring.offsets, previous->ring.neighbours, addOld))
@@ -266,67 +321,46 @@ void PartitionedMesh::LocalConnectivity(TrackerState& state, const Previous* pre
       now[j] = this->Local(previous->ids[j]);
     }
   }
-  // Owned vertex o's list [begin, end) of global list ids (values: the rest lengths or weights)
-  // into local indices and values, the entries that are not local dropped. Through its old local
-  // list when that holds them all (an owned vertex that stayed): the new indices of the old ones,
-  // and the values in one block when every entry is still local.
-  auto add = [&](int o, int begin, int end, const std::vector<GlobalId>& ids,
-               const std::vector<double>& values, const std::vector<int>* oldOffsets,
-               const std::vector<int>* oldList, std::vector<int>& list,
-               std::vector<double>& listValues) {
-    const int p = previous ? previous->index[o] : -1;
-    if (p >= 0 && (*oldOffsets)[p + 1] - (*oldOffsets)[p] == end - begin)
+  auto addRing = [&](int e, int j) {
+    if (j >= 0)
     {
-      const size_t base = list.size();
-      list.resize(base + static_cast<size_t>(end - begin));
-      const int* from = oldList->data() + (*oldOffsets)[p];
-      bool all = true;
-      for (int e = 0; e < end - begin; ++e)
-      {
-        const int j = now[from[e]];
-        list[base + e] = j;
-        all = all && j >= 0;
-      }
-      if (all)
-      {
-        listValues.insert(listValues.end(), values.begin() + begin, values.begin() + end);
-        return;
-      }
-      list.resize(base);
-      for (int e = begin; e < end; ++e)
-      {
-        const int j = now[from[e - begin]];
-        if (j >= 0)
-        {
-          list.push_back(j);
-          listValues.push_back(values[e]);
-        }
-      }
-      return;
-    }
-    for (int e = begin; e < end; ++e)
-    {
-      const int j = this->Local(ids[e]);
-      if (j >= 0)
-      {
-        list.push_back(j);
-        listValues.push_back(values[e]);
-      }
+      ring.neighbours.push_back(j);
+      ring.restLengths.push_back(t.restLengths[e]);
     }
   };
-  const std::vector<int>* oldRingOffsets = previous ? &previous->ring.offsets : nullptr;
-  const std::vector<int>* oldRing = previous ? &previous->ring.neighbours : nullptr;
-  const std::vector<int>* oldNearOffsets = previous ? &previous->near.offsets : nullptr;
-  const std::vector<int>* oldNear = previous ? &previous->near.samples : nullptr;
+  auto addNear = [&](int e, int j) {
+    if (j >= 0)
+    {
+      near.samples.push_back(j);
+      near.weights.push_back(t.nearWeights[e]);
+    }
+  };
   int o = 0; // owned vertices in order
   for (size_t i = 0; i < n; ++i)
   {
     if (this->Own[i])
     {
-      add(o, t.ringOffsets[o], t.ringOffsets[o + 1], t.ringIds, t.restLengths, oldRingOffsets,
-        oldRing, ring.neighbours, ring.restLengths);
-      add(o, t.nearOffsets[o], t.nearOffsets[o + 1], t.nearIds, t.nearWeights, oldNearOffsets,
-        oldNear, near.samples, near.weights);
+      const int r = this->RecordOf(o);
+      const int r0 = t.ringOffsets[r], r1 = t.ringOffsets[r + 1];
+      const int n0 = t.nearOffsets[r], n1 = t.nearOffsets[r + 1];
+      if (!previous ||
+        !ThroughOldList(previous->index, o, r0, r1, previous->ring.offsets,
+          previous->ring.neighbours, [&](int e, int j) { addRing(e, now[j]); }))
+      {
+        for (int e = r0; e < r1; ++e)
+        {
+          addRing(e, this->Local(t.ringIds[e]));
+        }
+      }
+      if (!previous ||
+        !ThroughOldList(previous->index, o, n0, n1, previous->near.offsets, previous->near.samples,
+          [&](int e, int j) { addNear(e, now[j]); }))
+      {
+        for (int e = n0; e < n1; ++e)
+        {
+          addNear(e, this->Local(t.nearIds[e]));
+        }
+      }
       ++o;
     }
     ring.offsets[i + 1] = static_cast<int>(ring.neighbours.size());
@@ -354,7 +388,8 @@ void PartitionedMesh::StoreRestLengths(const MeshRings& ring)
       continue;
     }
     int e = ring.offsets[i];
-    for (int g = t.ringOffsets[o]; g < t.ringOffsets[o + 1] && e < ring.offsets[i + 1]; ++g)
+    const int r = this->RecordOf(static_cast<int>(o));
+    for (int g = t.ringOffsets[r]; g < t.ringOffsets[r + 1] && e < ring.offsets[i + 1]; ++g)
     {
       if (this->Gid[ring.neighbours[e]] == t.ringIds[g])
       {

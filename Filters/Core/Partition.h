@@ -194,8 +194,10 @@ public:
     std::vector<double> nearWeights;
     double radius = 0.0;
   };
-  void SetConnectivity(Connectivity connectivity) { this->Topo = std::move(connectivity); }
-  const Connectivity& GetConnectivity() const { return this->Topo; }
+  void SetConnectivity(Connectivity connectivity);
+  /// The lists in the order above (a copy: internally a migration leaves the lists of the
+  /// vertices that stay where they are, and appends those of the arrivals).
+  Connectivity GetConnectivity() const;
 
   /// Re-derives the ghosts: every process asks each neighbour for the ghosts its owned vertices
   /// need (extra: more ids to hold, e.g. a geometric halo), each answers with those it owns.
@@ -237,6 +239,17 @@ private:
   };
   bool Rebuild(TrackerState& state, const std::vector<GlobalId>& extra, const Previous* previous);
   void LocalConnectivity(TrackerState& state, const Previous* previous);
+  // Owned vertex o's lists in Topo: record Record[o] (or o when not Recorded: Topo in the owned
+  // order). A migration keeps the records of the vertices that stay and appends the arrivals';
+  // the leavers' entries (DeadEntries of them) stay until they are many (Compacted).
+  int RecordOf(int o) const { return this->Recorded ? this->Record[o] : o; }
+  int OwnedRecords() const
+  {
+    return this->Recorded ? static_cast<int>(this->Record.size())
+                          : static_cast<int>(this->Topo.ringOffsets.size()) - 1;
+  }
+  // Topo in the owned order, without dead entries, into `out` (its buffers reused).
+  void Compacted(Connectivity& out) const;
   // Rebuilds Local()'s table after Gid changed.
   void IndexIds();
   // The ids the owned vertices read (rings, neighbourhoods, triangles, extra) that are not
@@ -258,7 +271,10 @@ private:
   std::vector<Vec3> Input;
   std::vector<GlobalTriangle> Tris;
   Connectivity Topo;
-  // Buffers kept for reuse: the global lists before the last migration, the local lists before
+  std::vector<int> Record;
+  bool Recorded = false;
+  std::size_t DeadEntries = 0;
+  // Buffers kept for reuse: the global lists before the last compaction, the local lists before
   // the last rebuild of the ghosts (their contents are stale).
   Connectivity SpareTopo;
   MeshRings SpareRing;

@@ -31,7 +31,7 @@ struct Migrant
   Vec3 x, input, v;
   double res, det, fair;
   VertexStatus stat;
-  AffineMotion motion; // band flow's warm start
+  AffineMotion motion;         // band flow's warm start
   std::vector<double> carried; // distributed remeshing: the carried arrays
   std::vector<GlobalId> ring, near;
   std::vector<double> rest, weights;
@@ -59,12 +59,11 @@ long long PartitionedMesh::Migrate(TrackerState& state, const std::vector<int>& 
     {
       continue;
     }
-    const int dest = forced >= 0
-      ? (std::find(this->Neighbours.begin(), this->Neighbours.end(), forced) !=
-            this->Neighbours.end()
-            ? forced
-            : -1)
-      : this->D.OwnerAmong(state.X[i], this->Neighbours);
+    const int dest = forced >= 0 ? (std::find(this->Neighbours.begin(), this->Neighbours.end(),
+                                      forced) != this->Neighbours.end()
+                                       ? forced
+                                       : -1)
+                                 : this->D.OwnerAmong(state.X[i], this->Neighbours);
     if (dest < 0)
     {
       ++stuck;
@@ -103,14 +102,14 @@ long long PartitionedMesh::Migrate(TrackerState& state, const std::vector<int>& 
     m.stat = state.Stat[i];
     m.motion = state.Motions.empty() ? AffineMotion() : state.Motions[i];
     m.carried.assign(state.Carried.begin() + i * width, state.Carried.begin() + (i + 1) * width);
-    const int o = ownedIndex[i];
+    const int r = this->RecordOf(ownedIndex[i]);
     const Connectivity& t = this->Topo;
-    m.ring.assign(t.ringIds.begin() + t.ringOffsets[o], t.ringIds.begin() + t.ringOffsets[o + 1]);
+    m.ring.assign(t.ringIds.begin() + t.ringOffsets[r], t.ringIds.begin() + t.ringOffsets[r + 1]);
     m.rest.assign(
-      t.restLengths.begin() + t.ringOffsets[o], t.restLengths.begin() + t.ringOffsets[o + 1]);
-    m.near.assign(t.nearIds.begin() + t.nearOffsets[o], t.nearIds.begin() + t.nearOffsets[o + 1]);
+      t.restLengths.begin() + t.ringOffsets[r], t.restLengths.begin() + t.ringOffsets[r + 1]);
+    m.near.assign(t.nearIds.begin() + t.nearOffsets[r], t.nearIds.begin() + t.nearOffsets[r + 1]);
     m.weights.assign(
-      t.nearWeights.begin() + t.nearOffsets[o], t.nearWeights.begin() + t.nearOffsets[o + 1]);
+      t.nearWeights.begin() + t.nearOffsets[r], t.nearWeights.begin() + t.nearOffsets[r + 1]);
     return m;
   };
   // The triangles each neighbour gets: those around the vertices that go to it.
@@ -213,20 +212,9 @@ long long PartitionedMesh::Migrate(TrackerState& state, const std::vector<int>& 
     arrived.begin(), arrived.end(), [](const Migrant& a, const Migrant& b) { return a.id < b.id; });
 
   // The owned-only local set: the vertices that stay and those that arrive, merged in id order;
-  // then the ghosts again.
+  // then the ghosts again. The global lists stay where they are: the stayers keep their records,
+  // the arrivals' are appended, the leavers' are dead until there are many (then compacted).
   TrackerState next;
-  // The new lists are written into the buffers of the last migration's old ones (their memory
-  // reused: fresh blocks of this size cost more in page faults than the copy).
-  Connectivity topo = std::move(this->SpareTopo);
-  topo.ringOffsets.assign(1, 0);
-  topo.nearOffsets.assign(1, 0);
-  for (auto* v : { &topo.ringIds, &topo.nearIds })
-  {
-    v->clear();
-  }
-  topo.restLengths.clear();
-  topo.nearWeights.clear();
-  topo.radius = this->Topo.radius;
   std::vector<GlobalId> ids;
   std::vector<Vec3> input;
   const size_t count = this->Gid.size() + arrived.size();
@@ -241,10 +229,6 @@ long long PartitionedMesh::Migrate(TrackerState& state, const std::vector<int>& 
   ids.reserve(count);
   next.Stat.reserve(count);
   next.Motions.reserve(motions ? count : 0);
-  topo.ringIds.reserve(this->Topo.ringIds.size());
-  topo.restLengths.reserve(this->Topo.ringIds.size());
-  topo.nearIds.reserve(this->Topo.nearIds.size());
-  topo.nearWeights.reserve(this->Topo.nearIds.size());
   next.CarriedWidth = state.CarriedWidth;
   auto append = [&](GlobalId id, const Vec3& x, const Vec3& in, const Vec3& v, double res,
                   double det, double fair, VertexStatus stat, const AffineMotion& motion,
@@ -263,65 +247,41 @@ long long PartitionedMesh::Migrate(TrackerState& state, const std::vector<int>& 
     next.FairDisp.push_back(fair);
     next.Stat.push_back(stat);
   };
-  // The staying vertices' lists are copied a run at a time: owned vertices [runBegin, runEnd)
-  // (in the old owned order) that all stay, with no arrival between them, hold one contiguous
-  // stretch of each old list.
-  const Connectivity& t = this->Topo;
-  int runBegin = 0, runEnd = 0;
-  auto flush = [&]() {
-    if (runBegin == runEnd)
-    {
-      return;
-    }
-    const int r0 = t.ringOffsets[runBegin], r1 = t.ringOffsets[runEnd];
-    const int q0 = t.nearOffsets[runBegin], q1 = t.nearOffsets[runEnd];
-    const int ringShift = static_cast<int>(topo.ringIds.size()) - r0;
-    const int nearShift = static_cast<int>(topo.nearIds.size()) - q0;
-    topo.ringIds.insert(topo.ringIds.end(), t.ringIds.begin() + r0, t.ringIds.begin() + r1);
-    topo.restLengths.insert(
-      topo.restLengths.end(), t.restLengths.begin() + r0, t.restLengths.begin() + r1);
-    topo.nearIds.insert(topo.nearIds.end(), t.nearIds.begin() + q0, t.nearIds.begin() + q1);
-    topo.nearWeights.insert(
-      topo.nearWeights.end(), t.nearWeights.begin() + q0, t.nearWeights.begin() + q1);
-    for (int o = runBegin + 1; o <= runEnd; ++o)
-    {
-      topo.ringOffsets.push_back(t.ringOffsets[o] + ringShift);
-      topo.nearOffsets.push_back(t.nearOffsets[o] + nearShift);
-    }
-    runBegin = runEnd;
-  };
+  Connectivity& t = this->Topo;
+  std::vector<int> records;
+  records.reserve(count);
   Previous previous;
   previous.index.reserve(count);
   auto arrive = [&](const Migrant& m) {
-    flush();
     previous.index.push_back(-1);
-    append(m.id, m.x, m.input, m.v, m.res, m.det, m.fair, m.stat, m.motion,
-      m.carried.data());
-    topo.ringIds.insert(topo.ringIds.end(), m.ring.begin(), m.ring.end());
-    topo.restLengths.insert(topo.restLengths.end(), m.rest.begin(), m.rest.end());
-    topo.ringOffsets.push_back(static_cast<int>(topo.ringIds.size()));
-    topo.nearIds.insert(topo.nearIds.end(), m.near.begin(), m.near.end());
-    topo.nearWeights.insert(topo.nearWeights.end(), m.weights.begin(), m.weights.end());
-    topo.nearOffsets.push_back(static_cast<int>(topo.nearIds.size()));
+    append(m.id, m.x, m.input, m.v, m.res, m.det, m.fair, m.stat, m.motion, m.carried.data());
+    records.push_back(static_cast<int>(t.ringOffsets.size()) - 1);
+    t.ringIds.insert(t.ringIds.end(), m.ring.begin(), m.ring.end());
+    t.restLengths.insert(t.restLengths.end(), m.rest.begin(), m.rest.end());
+    t.ringOffsets.push_back(static_cast<int>(t.ringIds.size()));
+    t.nearIds.insert(t.nearIds.end(), m.near.begin(), m.near.end());
+    t.nearWeights.insert(t.nearWeights.end(), m.weights.begin(), m.weights.end());
+    t.nearOffsets.push_back(static_cast<int>(t.nearIds.size()));
   };
   auto next_arrival = arrived.begin();
   for (size_t i = 0; i < this->Gid.size(); ++i)
   {
-    if (!this->Own[i] || leaves[i])
+    if (!this->Own[i])
     {
+      continue;
+    }
+    const int r = this->RecordOf(ownedIndex[i]);
+    if (leaves[i])
+    {
+      this->DeadEntries += static_cast<size_t>(t.ringOffsets[r + 1] - t.ringOffsets[r]) +
+        static_cast<size_t>(t.nearOffsets[r + 1] - t.nearOffsets[r]);
       continue;
     }
     for (; next_arrival != arrived.end() && next_arrival->id < this->Gid[i]; ++next_arrival)
     {
       arrive(*next_arrival);
     }
-    const int o = ownedIndex[i];
-    if (o != runEnd)
-    {
-      flush();
-      runBegin = runEnd = o;
-    }
-    ++runEnd;
+    records.push_back(r);
     previous.index.push_back(static_cast<int>(i));
     append(this->Gid[i], state.X[i], this->Input[i], state.V[i], state.Res[i], state.Det[i],
       state.FairDisp[i], state.Stat[i], state.Motions.empty() ? AffineMotion() : state.Motions[i],
@@ -331,7 +291,16 @@ long long PartitionedMesh::Migrate(TrackerState& state, const std::vector<int>& 
   {
     arrive(*next_arrival);
   }
-  flush();
+  this->Record = std::move(records);
+  this->Recorded = true;
+  if (4 * this->DeadEntries > t.ringIds.size() + t.nearIds.size())
+  {
+    this->Compacted(this->SpareTopo);
+    std::swap(this->Topo, this->SpareTopo);
+    this->Record.clear();
+    this->Recorded = false;
+    this->DeadEntries = 0;
+  }
   // The triangles that still have an owned vertex, each once, in order (those kept are sorted:
   // the received ones are merged in).
   if (!std::is_sorted(this->Tris.begin(), this->Tris.begin() + trianglesBefore, TriangleLess))
@@ -356,8 +325,6 @@ long long PartitionedMesh::Migrate(TrackerState& state, const std::vector<int>& 
     this->Tris.end());
   this->Own.assign(this->Gid.size(), 1);
   this->Input = std::move(input);
-  this->SpareTopo = std::move(this->Topo);
-  this->Topo = std::move(topo);
   state = std::move(next);
   timer.reset();
   if (!this->Rebuild(state, {}, &previous))
