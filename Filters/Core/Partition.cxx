@@ -299,18 +299,32 @@ void PartitionedMesh::LocalConnectivity(TrackerState& state, const Previous* pre
   const size_t n = this->Gid.size();
   MeshRings ring = std::move(this->SpareRing);
   ring.offsets.assign(n + 1, 0);
-  ring.neighbours.clear();
-  ring.restLengths.clear();
   Neighbourhoods near = std::move(this->SpareNear);
   near.radius = this->Topo.radius;
   near.offsets.assign(n + 1, 0);
-  near.samples.clear();
-  near.weights.clear();
   const Connectivity& t = this->Topo;
-  ring.neighbours.reserve(t.ringIds.size());
-  ring.restLengths.reserve(t.ringIds.size());
-  near.samples.reserve(t.nearIds.size());
-  near.weights.reserve(t.nearIds.size());
+  // Written through pointers into lists sized for the owned vertices' entries, then cut to what
+  // was written. The spare buffers keep their memory from step to step (a reallocation, with a
+  // margin, only when the entries outgrow them: fresh memory costs its page faults).
+  size_t ringEntries = 0, nearEntries = 0;
+  for (int o = 0, owned = this->OwnedRecords(); o < owned; ++o)
+  {
+    const int r = this->RecordOf(o);
+    ringEntries += static_cast<size_t>(t.ringOffsets[r + 1] - t.ringOffsets[r]);
+    nearEntries += static_cast<size_t>(t.nearOffsets[r + 1] - t.nearOffsets[r]);
+  }
+  auto fit = [](auto& values, size_t size) {
+    if (values.capacity() < size)
+    {
+      values.clear(); // nothing to copy: every entry is written below
+      values.reserve(size + size / 8);
+    }
+    values.resize(size);
+  };
+  fit(ring.neighbours, ringEntries);
+  fit(ring.restLengths, ringEntries);
+  fit(near.samples, nearEntries);
+  fit(near.weights, nearEntries);
   // The new local index of each old local vertex (-1: not local now).
   std::vector<int> now;
   if (previous)
@@ -321,51 +335,68 @@ void PartitionedMesh::LocalConnectivity(TrackerState& state, const Previous* pre
       now[j] = this->Local(previous->ids[j]);
     }
   }
-  auto addRing = [&](int e, int j) {
-    if (j >= 0)
+  // Owned vertex o's global list [begin, end) (values: its rest lengths or weights) as local
+  // indices, those not local dropped: through its old local list when that held every entry (a
+  // vertex that stayed), else by id.
+  struct Out
+  {
+    int* list;
+    double* values;
+    std::size_t count = 0;
+  };
+  auto add = [&](int o, int begin, int end, const std::vector<GlobalId>& ids,
+               const std::vector<double>& values, const std::vector<int>* oldOffsets,
+               const std::vector<int>* oldList, Out& out) {
+    const int p = previous ? previous->index[o] : -1;
+    if (p >= 0 && (*oldOffsets)[p + 1] - (*oldOffsets)[p] == end - begin)
     {
-      ring.neighbours.push_back(j);
-      ring.restLengths.push_back(t.restLengths[e]);
+      const int* from = oldList->data() + (*oldOffsets)[p];
+      for (int e = begin; e < end; ++e)
+      {
+        const int j = now[from[e - begin]];
+        if (j >= 0)
+        {
+          out.list[out.count] = j;
+          out.values[out.count++] = values[e];
+        }
+      }
+      return;
+    }
+    for (int e = begin; e < end; ++e)
+    {
+      const int j = this->Local(ids[e]);
+      if (j >= 0)
+      {
+        out.list[out.count] = j;
+        out.values[out.count++] = values[e];
+      }
     }
   };
-  auto addNear = [&](int e, int j) {
-    if (j >= 0)
-    {
-      near.samples.push_back(j);
-      near.weights.push_back(t.nearWeights[e]);
-    }
-  };
+  Out ringOut{ ring.neighbours.data(), ring.restLengths.data() };
+  Out nearOut{ near.samples.data(), near.weights.data() };
+  const std::vector<int>* oldRingOffsets = previous ? &previous->ring.offsets : nullptr;
+  const std::vector<int>* oldRing = previous ? &previous->ring.neighbours : nullptr;
+  const std::vector<int>* oldNearOffsets = previous ? &previous->near.offsets : nullptr;
+  const std::vector<int>* oldNear = previous ? &previous->near.samples : nullptr;
   int o = 0; // owned vertices in order
   for (size_t i = 0; i < n; ++i)
   {
     if (this->Own[i])
     {
       const int r = this->RecordOf(o);
-      const int r0 = t.ringOffsets[r], r1 = t.ringOffsets[r + 1];
-      const int n0 = t.nearOffsets[r], n1 = t.nearOffsets[r + 1];
-      if (!previous ||
-        !ThroughOldList(previous->index, o, r0, r1, previous->ring.offsets,
-          previous->ring.neighbours, [&](int e, int j) { addRing(e, now[j]); }))
-      {
-        for (int e = r0; e < r1; ++e)
-        {
-          addRing(e, this->Local(t.ringIds[e]));
-        }
-      }
-      if (!previous ||
-        !ThroughOldList(previous->index, o, n0, n1, previous->near.offsets, previous->near.samples,
-          [&](int e, int j) { addNear(e, now[j]); }))
-      {
-        for (int e = n0; e < n1; ++e)
-        {
-          addNear(e, this->Local(t.nearIds[e]));
-        }
-      }
+      add(o, t.ringOffsets[r], t.ringOffsets[r + 1], t.ringIds, t.restLengths, oldRingOffsets,
+        oldRing, ringOut);
+      add(o, t.nearOffsets[r], t.nearOffsets[r + 1], t.nearIds, t.nearWeights, oldNearOffsets,
+        oldNear, nearOut);
       ++o;
     }
-    ring.offsets[i + 1] = static_cast<int>(ring.neighbours.size());
-    near.offsets[i + 1] = static_cast<int>(near.samples.size());
+    ring.offsets[i + 1] = static_cast<int>(ringOut.count);
+    near.offsets[i + 1] = static_cast<int>(nearOut.count);
   }
+  ring.neighbours.resize(ringOut.count);
+  ring.restLengths.resize(ringOut.count);
+  near.samples.resize(nearOut.count);
+  near.weights.resize(nearOut.count);
   this->SpareRing = std::move(state.Ring);
   this->SpareNear = std::move(state.Near);
   state.Ring = std::move(ring);
