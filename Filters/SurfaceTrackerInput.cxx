@@ -258,7 +258,7 @@ bool TriangleMesh(vtkPolyData* mesh, std::vector<Vec3>& points,
 }
 
 GridField FrameField(vtkImageData* image, vtkDataArray* scalars, std::string& error,
-  vtkIdType& nonFinite, const int* wholeExtent)
+  vtkIdType& nonFinite, const int* wholeExtent, std::vector<double> recycled)
 {
   nonFinite = 0;
   if (!image || !scalars)
@@ -296,7 +296,7 @@ GridField FrameField(vtkImageData* image, vtkDataArray* scalars, std::string& er
       std::to_string(image->GetNumberOfPoints()) + " grid points (point scalars are needed)";
     return {};
   }
-  std::vector<double> values;
+  std::vector<double> values = std::move(recycled);
   CopyToDouble copy{ values };
   if (!vtkArrayDispatch::Dispatch::Execute(scalars, copy))
   {

@@ -33,9 +33,10 @@ namespace adapter
 /// spacing). nonFinite counts the non-finite values copied.
 /// With wholeExtent (the pipeline's WHOLE_EXTENT, when the image is a piece of it): the field is
 /// the window of the whole grid that the image covers (GridField's window), placed on the whole
-/// grid's indices.
+/// grid's indices. `recycled`: a buffer (an older frame's samples) whose memory the copy reuses.
 SURFACETRACKINGFILTERS_EXPORT GridField FrameField(vtkImageData* image, vtkDataArray* scalars,
-  std::string& error, vtkIdType& nonFinite, const int* wholeExtent = nullptr);
+  std::string& error, vtkIdType& nonFinite, const int* wholeExtent = nullptr,
+  std::vector<double> recycled = {});
 
 /// The error for a field array asked for by `name` (SetInputArrayToProcess) that `image` does
 /// not have as a numeric array, with the numeric point arrays it has; empty when name is null.

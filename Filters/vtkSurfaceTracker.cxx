@@ -81,8 +81,11 @@ struct vtkSurfaceTracker::Internals
   bool Continuing = false;
   vtkMTimeType CacheKey = 0;
 
-  GridField Frame;                        // the field at CachedIndex
-  GridField Next;                         // the field of this pass (RequestedIndex)
+  GridField Frame; // the field at CachedIndex
+  // The field of this pass (RequestedIndex). Once a step is taken it holds the frame before, whose
+  // memory the next pass's copy reuses while the request goes on (fresh pages for a whole grid
+  // cost more than the copy itself); released when the request ends.
+  GridField Next;
   surftrack::MeshTracker Tracker;         // the mesh at CachedIndex
   vtkSmartPointer<vtkPolyData> Structure; // initial mesh: cells and input arrays
   std::vector<Vec3> InputPoints;          // positions as given, for Displacement
@@ -334,6 +337,7 @@ int vtkSurfaceTracker::RequestData(
   auto finish = [&]() {
     in.Continuing = false;
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    in.Next = GridField(); // the frame kept for its memory: not held between requests
   };
   auto fail = [&](const std::string& message) {
     vtkErrorMacro(<< message);
@@ -380,7 +384,8 @@ int vtkSurfaceTracker::RequestData(
   const int* whole = in.Controller && inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())
     ? inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT())
     : nullptr;
-  in.Next = surftrack::adapter::FrameField(image, scalars, error, nonFinite, whole);
+  in.Next = surftrack::adapter::FrameField(
+    image, scalars, error, nonFinite, whole, in.Next.ReleaseValues());
   if (in.Controller && AnyProcess(in.Controller, in.Next.Empty() || !whole))
   {
     // Every process stops together.
@@ -536,7 +541,7 @@ bool vtkSurfaceTracker::StartDistributed(
 void vtkSurfaceTracker::Started()
 {
   Internals& in = *this->Internal;
-  in.Frame = std::move(in.Next);
+  std::swap(in.Frame, in.Next);
   in.Stopped = false;
   this->CachedIndex = in.RequestedIndex;
   in.TrackedTime = in.TimeOf(this->CachedIndex);
@@ -585,7 +590,7 @@ void vtkSurfaceTracker::AdvanceTracking()
   {
     vtkWarningMacro(<< report);
   }
-  in.Frame = std::move(in.Next);
+  std::swap(in.Frame, in.Next);
   this->CachedIndex = in.RequestedIndex;
   in.TrackedTime = in.TimeOf(this->CachedIndex);
 }

@@ -77,6 +77,13 @@ public:
   const Vec3& Spacing() const { return this->Spc; }
   const std::vector<double>& Values() const { return this->Data; }
   bool Empty() const { return this->Data.empty(); }
+  /// Gives up the samples (their memory, for another frame's copy): the field becomes empty.
+  std::vector<double> ReleaseValues()
+  {
+    std::vector<double> values;
+    values.swap(this->Data);
+    return values;
+  }
   /// Mean of the three spacings: the length unit of the grid.
   double MeanSpacing() const { return this->Spc.mean(); }
 
