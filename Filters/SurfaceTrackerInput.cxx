@@ -12,6 +12,8 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 #include "vtkTriangleFilter.h"
 #include "vtkTypeInt64Array.h"
 
@@ -25,7 +27,8 @@ namespace adapter
 {
 namespace
 {
-// Copies component 0 of any numeric array into doubles; counts non-finite values.
+// Copies component 0 of any numeric array into doubles (on vtkSMPTools' threads: the copy of a
+// whole grid is a large part of a cheap step); counts non-finite values.
 struct CopyToDouble
 {
   std::vector<double>& Out;
@@ -35,15 +38,22 @@ struct CopyToDouble
   {
     const auto range = vtk::DataArrayTupleRange(array);
     this->Out.resize(range.size());
-    vtkIdType bad = 0;
-    vtkIdType i = 0;
-    for (const auto tuple : range)
+    double* out = this->Out.data();
+    vtkSMPThreadLocal<vtkIdType> bad(0);
+    vtkSMPTools::For(0, range.size(), [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType& count = bad.Local();
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const double v = static_cast<double>(range[i][0]);
+        count += std::isfinite(v) ? 0 : 1;
+        out[i] = v;
+      }
+    });
+    this->NonFinite = 0;
+    for (vtkIdType count : bad)
     {
-      const double v = static_cast<double>(tuple[0]);
-      bad += std::isfinite(v) ? 0 : 1;
-      this->Out[i++] = v;
+      this->NonFinite += count;
     }
-    this->NonFinite = bad;
   }
 };
 

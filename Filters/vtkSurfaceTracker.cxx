@@ -83,8 +83,8 @@ struct vtkSurfaceTracker::Internals
 
   GridField Frame; // the field at CachedIndex
   // The field of this pass (RequestedIndex). Once a step is taken it holds the frame before, whose
-  // memory the next pass's copy reuses while the request goes on (fresh pages for a whole grid
-  // cost more than the copy itself); released when the request ends.
+  // memory the next frame's copy reuses (fresh pages for a whole grid cost more than the copy
+  // itself): the tracker keeps two frames' memory between requests, as every step needs.
   GridField Next;
   surftrack::MeshTracker Tracker;         // the mesh at CachedIndex
   vtkSmartPointer<vtkPolyData> Structure; // initial mesh: cells and input arrays
@@ -158,6 +158,8 @@ void vtkSurfaceTracker::ResetCache()
 {
   this->CachedIndex = -1;
   this->Internal->Continuing = false;
+  this->Internal->Frame = GridField();
+  this->Internal->Next = GridField();
   this->Modified();
 }
 
@@ -337,7 +339,6 @@ int vtkSurfaceTracker::RequestData(
   auto finish = [&]() {
     in.Continuing = false;
     request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    in.Next = GridField(); // the frame kept for its memory: not held between requests
   };
   auto fail = [&](const std::string& message) {
     vtkErrorMacro(<< message);

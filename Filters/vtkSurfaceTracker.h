@@ -41,7 +41,9 @@
  * Time: UpdateTimeStep(t) gives the mesh advected from StartTime through every frame up to the
  * last time step <= t (the filter asks its input for each frame in turn with CONTINUE_EXECUTING).
  * The state is kept: a later request continues from the cached step; an earlier one, a change of
- * an input or of a parameter, or ResetCache() starts again from StartTime.
+ * an input or of a parameter, or ResetCache() starts again from StartTime. It holds the mesh and
+ * two frames of the field as doubles (the cached step's, and the one before, whose memory the next
+ * frame's copy reuses); ResetCache() frees them.
  *
  * Pieces (MPI, streaming): asked for one piece per MPI process, the filter tracks distributed,
  * each process its piece of the mesh, with the serial result (with Remeshing or TopologyChange
@@ -330,7 +332,7 @@ public:
   vtkGetMacro(StartTime, double);
   ///@}
 
-  /// Drop the cached state: the next request starts again from StartTime.
+  /// Drop the cached state and free its frames: the next request starts again from StartTime.
   void ResetCache();
 
   /// The length that scales the velocity rows: the median radius of curvature of the initial
