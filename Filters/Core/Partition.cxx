@@ -115,11 +115,6 @@ void PartitionedMesh::Compacted(Connectivity& out) const
   out.nearIds.clear();
   out.nearWeights.clear();
   out.radius = t.radius;
-  const size_t dead = this->DeadEntries;
-  out.ringIds.reserve(t.ringIds.size() > dead ? t.ringIds.size() - dead : 0);
-  out.restLengths.reserve(out.ringIds.capacity());
-  out.nearIds.reserve(t.nearIds.size() > dead ? t.nearIds.size() - dead : 0);
-  out.nearWeights.reserve(out.nearIds.capacity());
   const int owned = this->OwnedRecords();
   for (int o = 0; o < owned; ++o)
   {
@@ -335,59 +330,50 @@ void PartitionedMesh::LocalConnectivity(TrackerState& state, const Previous* pre
       now[j] = this->Local(previous->ids[j]);
     }
   }
-  // Owned vertex o's global list [begin, end) (values: its rest lengths or weights) as local
-  // indices, those not local dropped: through its old local list when that held every entry (a
-  // vertex that stayed), else by id.
+  // Each owned vertex's global lists as local indices, the ids not local dropped: through its
+  // old local lists when they held every entry (a vertex that stayed), else by id.
   struct Out
   {
     int* list;
     double* values;
     std::size_t count = 0;
-  };
-  auto add = [&](int o, int begin, int end, const std::vector<GlobalId>& ids,
-               const std::vector<double>& values, const std::vector<int>* oldOffsets,
-               const std::vector<int>* oldList, Out& out) {
-    const int p = previous ? previous->index[o] : -1;
-    if (p >= 0 && (*oldOffsets)[p + 1] - (*oldOffsets)[p] == end - begin)
+    void Put(int j, double value)
     {
-      const int* from = oldList->data() + (*oldOffsets)[p];
-      for (int e = begin; e < end; ++e)
-      {
-        const int j = now[from[e - begin]];
-        if (j >= 0)
-        {
-          out.list[out.count] = j;
-          out.values[out.count++] = values[e];
-        }
-      }
-      return;
-    }
-    for (int e = begin; e < end; ++e)
-    {
-      const int j = this->Local(ids[e]);
       if (j >= 0)
       {
-        out.list[out.count] = j;
-        out.values[out.count++] = values[e];
+        this->list[this->count] = j;
+        this->values[this->count++] = value;
       }
     }
   };
   Out ringOut{ ring.neighbours.data(), ring.restLengths.data() };
   Out nearOut{ near.samples.data(), near.weights.data() };
-  const std::vector<int>* oldRingOffsets = previous ? &previous->ring.offsets : nullptr;
-  const std::vector<int>* oldRing = previous ? &previous->ring.neighbours : nullptr;
-  const std::vector<int>* oldNearOffsets = previous ? &previous->near.offsets : nullptr;
-  const std::vector<int>* oldNear = previous ? &previous->near.samples : nullptr;
   int o = 0; // owned vertices in order
   for (size_t i = 0; i < n; ++i)
   {
     if (this->Own[i])
     {
       const int r = this->RecordOf(o);
-      add(o, t.ringOffsets[r], t.ringOffsets[r + 1], t.ringIds, t.restLengths, oldRingOffsets,
-        oldRing, ringOut);
-      add(o, t.nearOffsets[r], t.nearOffsets[r + 1], t.nearIds, t.nearWeights, oldNearOffsets,
-        oldNear, nearOut);
+      const int r0 = t.ringOffsets[r], r1 = t.ringOffsets[r + 1];
+      const int n0 = t.nearOffsets[r], n1 = t.nearOffsets[r + 1];
+      if (!previous ||
+        !ThroughOldList(previous->index, o, r0, r1, previous->ring.offsets,
+          previous->ring.neighbours, [&](int e, int j) { ringOut.Put(now[j], t.restLengths[e]); }))
+      {
+        for (int e = r0; e < r1; ++e)
+        {
+          ringOut.Put(this->Local(t.ringIds[e]), t.restLengths[e]);
+        }
+      }
+      if (!previous ||
+        !ThroughOldList(previous->index, o, n0, n1, previous->near.offsets, previous->near.samples,
+          [&](int e, int j) { nearOut.Put(now[j], t.nearWeights[e]); }))
+      {
+        for (int e = n0; e < n1; ++e)
+        {
+          nearOut.Put(this->Local(t.nearIds[e]), t.nearWeights[e]);
+        }
+      }
       ++o;
     }
     ring.offsets[i + 1] = static_cast<int>(ringOut.count);
