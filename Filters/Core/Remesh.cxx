@@ -134,10 +134,8 @@ bool Remesher::CanCollapse(HH h) const
   {
     return false;
   }
-  if (!const_cast<Mesh&>(m).is_collapse_ok(h))
-  {
-    return false;
-  }
+  // The geometric test first: it is cheap, and where the mesh is stretched it refuses most
+  // collapses before OpenMesh's link condition is evaluated (the result is the same).
   const Vec3 p1 = this->P(v1);
   const double high2 = std::pow(4.0 / 3.0 * this->L, 2);
   for (const VH w : m.vv_range(v0))
@@ -146,6 +144,10 @@ bool Remesher::CanCollapse(HH h) const
     {
       return false; // it would make a long edge
     }
+  }
+  if (!const_cast<Mesh&>(m).is_collapse_ok(h))
+  {
+    return false;
   }
   const double tiny = 1e-24 * std::pow(this->L, 4);
   for (const FH f : m.vf_range(v0))

@@ -61,42 +61,68 @@ Neighbourhoods MaterialNeighbourhoods(
       points.push_back(X[i]);
     }
   }
-  std::vector<std::vector<int>> candidates(X.size());
   if (points.empty())
   {
-    return MakeNeighbourhoods(X, candidates, radius);
+    return MakeNeighbourhoods(X, std::vector<std::vector<int>>(X.size()), radius);
   }
+  // The fit samples, greedily in index order; cover[k]: a sample within radius/4 of point k
+  // (the first one found, the point itself for a sample).
   std::vector<int> ids;
-  std::vector<char> covered(points.size(), 0);
+  std::vector<int> cover(points.size(), -1);
   std::vector<int> sampleIds; // indices into X
   std::vector<Vec3> samples;
   const PointQuery nearPoints = search(points);
   for (size_t k = 0; k < points.size(); ++k)
   {
-    if (covered[k])
+    if (cover[k] >= 0)
     {
       continue;
     }
+    const int sample = static_cast<int>(samples.size());
     sampleIds.push_back(finite[k]);
     samples.push_back(points[k]);
+    cover[k] = sample;
     nearPoints(points[k], 0.25 * radius, ids);
     for (int id : ids)
     {
-      covered[id] = 1;
+      cover[id] = cover[id] >= 0 ? cover[id] : sample;
     }
   }
+  // Every sample within radius of a point lies within 5/4 radius of the sample covering it, so
+  // one query per sample gives each point its candidates (instead of one query per point); the
+  // exact test below keeps the same samples, and the ids are sorted, so the neighbourhoods are
+  // those of one query per point.
   const PointQuery nearSamples = search(samples);
-  for (size_t k = 0; k < points.size(); ++k)
+  std::vector<std::vector<int>> around(samples.size());
+  for (size_t s = 0; s < samples.size(); ++s)
   {
-    nearSamples(points[k], radius, ids);
-    std::vector<int>& c = candidates[finite[k]];
-    c.reserve(ids.size());
-    for (int id : ids)
-    {
-      c.push_back(sampleIds[id]);
-    }
+    nearSamples(samples[s], 1.25 * radius * (1.0 + 1e-9), around[s]);
+    // Sample s has the s-th smallest id: sorted, a list gives its points' samples in id order.
+    std::sort(around[s].begin(), around[s].end());
   }
-  return MakeNeighbourhoods(X, candidates, radius);
+  Neighbourhoods n;
+  n.radius = radius;
+  n.offsets.assign(X.size() + 1, 0);
+  size_t next = 0; // the next point of `finite`
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    if (next < finite.size() && finite[next] == static_cast<int>(i))
+    {
+      for (int s : around[cover[next]])
+      {
+        const int j = sampleIds[s];
+        const double q = (X[j] - X[i]).squaredNorm() / (radius * radius);
+        if (q < 1.0)
+        {
+          n.samples.push_back(j);
+          n.weights.push_back((1.0 - q) * (1.0 - q));
+        }
+      }
+      ++next;
+    }
+    n.offsets[i + 1] = static_cast<int>(n.samples.size());
+  }
+  return n;
 }
 
 Neighbourhoods MakeNeighbourhoods(

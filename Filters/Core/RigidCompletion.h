@@ -64,7 +64,9 @@ struct Neighbourhoods
 /// fitted, their neighbourhoods are empty): fit samples spread at about radius/4 (greedy, in
 /// index order: a point becomes a sample unless one lies within radius/4 of it), then for every
 /// point the samples within radius, weighted by MakeNeighbourhoods(). Two searches, one over X
-/// and one over the samples, each queried once per point.
+/// and one over the samples, each queried once per sample (a point's candidates are the samples
+/// within 5/4 radius of the sample covering it); the result is bitwise that of one query per
+/// point, in any order the search returns its ids.
 Neighbourhoods MaterialNeighbourhoods(
   const std::vector<Vec3>& X, double radius, const NeighbourSearch& search);
 

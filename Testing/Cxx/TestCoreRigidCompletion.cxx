@@ -120,11 +120,65 @@ void TestMaterialNeighbourhoods()
     wrong == 0, "neighbourhoods hold the samples within R, none for a non-finite point", wrong, 0);
   CheckSmall(weightError, 1e-15, "weights (1 - d^2/R^2)^2");
 }
+
+void TestNeighbourhoodsIndependentOfTheSearch()
+{
+  // MaterialNeighbourhoods queries once per sample (the candidates of a point are those of the
+  // sample covering it); the result must be bitwise that of one query per point over the
+  // samples, MakeNeighbourhoods' formulation, whatever order the search returns its ids in: a
+  // clustered random cloud with a non-finite point, searched exhaustively and in reverse order.
+  std::mt19937 random(7);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<Vec3> X;
+  for (int c = 0; c < 5; ++c)
+  {
+    const Vec3 centre(gauss(random), gauss(random), gauss(random));
+    for (int k = 0; k < 300; ++k)
+      X.push_back(centre + 0.4 * Vec3(gauss(random), gauss(random), gauss(random)));
+  }
+  X[123] = Vec3(0.0, INFINITY, 0.0);
+  const double R = 0.45;
+  const NeighbourSearch reversed = [](const std::vector<Vec3>& points) -> PointQuery {
+    const PointQuery all = ExhaustiveSearch(points);
+    return [all](const Vec3& x, double radius, std::vector<int>& ids) {
+      all(x, radius, ids);
+      std::reverse(ids.begin(), ids.end());
+    };
+  };
+  const Neighbourhoods a = MaterialNeighbourhoods(X, R, ExhaustiveSearch);
+  const Neighbourhoods b = MaterialNeighbourhoods(X, R, reversed);
+  // The reference: the same samples, each point's candidates from its own query.
+  std::vector<int> sampleIds = a.samples;
+  std::sort(sampleIds.begin(), sampleIds.end());
+  sampleIds.erase(std::unique(sampleIds.begin(), sampleIds.end()), sampleIds.end());
+  std::vector<std::vector<int>> candidates(X.size());
+  for (size_t i = 0; i < X.size(); ++i)
+  {
+    for (int j : sampleIds)
+    {
+      if (X[i].allFinite() && (X[j] - X[i]).squaredNorm() <= R * R)
+        candidates[i].push_back(j);
+    }
+    std::shuffle(candidates[i].begin(), candidates[i].end(), random);
+  }
+  const Neighbourhoods reference = MakeNeighbourhoods(X, candidates, R);
+  const auto same = [](const Neighbourhoods& p, const Neighbourhoods& q) {
+    return p.offsets == q.offsets && p.samples == q.samples && p.weights == q.weights;
+  };
+  std::printf("neighbourhoods: %zu entries over %zu points, %zu samples; equal to one query per "
+              "point: %d, to a reversed search: %d\n",
+    a.samples.size(), X.size(), sampleIds.size(), int(same(a, reference)), int(same(a, b)));
+  Check(a.samples.size() > 5 * X.size(), "several samples per neighbourhood",
+    static_cast<double>(a.samples.size()), 5.0 * X.size());
+  Check(same(a, reference), "bitwise the neighbourhoods of one query per point", 0, 0);
+  Check(same(a, b), "bitwise independent of the order the search returns", 0, 0);
+}
 }
 
 int main()
 {
   TestTranslatingSphere();
   TestMaterialNeighbourhoods();
+  TestNeighbourhoodsIndependentOfTheSearch();
   return surftrack_test::Finish("TestCoreRigidCompletion");
 }
