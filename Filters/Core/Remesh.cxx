@@ -243,6 +243,12 @@ bool Remesher::FlipAllowed(HH h0) const
 void Remesher::Flip()
 {
   const auto target = [this](VH v) { return this->M.is_boundary(v) ? 4 : 6; };
+  // Valences kept up to date through the flips (OpenMesh counts them by circulating).
+  std::vector<int> valence(this->M.n_vertices());
+  for (const VH v : this->M.vertices())
+  {
+    valence[v.idx()] = static_cast<int>(this->M.valence(v));
+  }
   for (size_t e = 0; e < this->M.n_edges(); ++e)
   {
     const EH eh(static_cast<int>(e));
@@ -263,7 +269,7 @@ void Remesher::Flip()
     int before = 0, after = 0;
     for (int k = 0; k < 4; ++k)
     {
-      const int dev = static_cast<int>(this->M.valence(quad[k])) - target(quad[k]);
+      const int dev = valence[quad[k].idx()] - target(quad[k]);
       before += dev * dev;
       after += (dev + change[k]) * (dev + change[k]);
     }
@@ -295,9 +301,10 @@ void Remesher::Flip()
       this->M.property(this->FRow, f1) = row;
     }
     this->M.flip(eh); // OpenMesh keeps the two face handles
-    for (const VH v : quad)
+    for (int k = 0; k < 4; ++k)
     {
-      this->Touch(v);
+      valence[quad[k].idx()] += change[k];
+      this->Touch(quad[k]);
     }
     ++this->Counts.flips;
   }
