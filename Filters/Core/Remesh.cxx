@@ -204,11 +204,12 @@ void Remesher::CollapseShort()
     if (remove0 || remove1)
     {
       this->M.collapse(remove0 ? h01 : h10);
+      this->Garbage = true;
       this->Touch(remove0 ? v1 : v0);
       ++this->Counts.collapses;
     }
   }
-  this->M.garbage_collection();
+  this->CollectGarbage();
 }
 
 bool Remesher::FlipAllowed(HH h0) const

@@ -159,7 +159,7 @@ bool Remesher::Build()
 
 void Remesher::Extract()
 {
-  this->M.garbage_collection();
+  this->CollectGarbage();
   SurfaceMesh& s = this->S;
   const size_t nv = this->M.n_vertices(), nf = this->M.n_faces();
   std::vector<int> vrow(nv), frow(nf);

@@ -95,6 +95,17 @@ private:
   // Per vertex row: created or changed by an operation (or active), and the last projection's
   // failure; the vertices (by index) that steps 4 and 5 move this iteration.
   std::vector<char> Touched, Failed, Moving;
+  // Elements deleted (by collapses) since the last garbage collection: OpenMesh's collection
+  // costs a pass over every element and property, so it runs only when there is garbage.
+  bool Garbage = false;
+  void CollectGarbage()
+  {
+    if (this->Garbage)
+    {
+      this->M.garbage_collection();
+      this->Garbage = false;
+    }
+  }
 };
 }
 }
