@@ -158,13 +158,15 @@ bool MeshTracker::Remesh(const GridField& field, int iterations, Relaxation rela
 {
   SurfaceMesh m = this->Pack();
   m.active = std::move(active);
-  const SurfaceCallbacks surface = LevelSetSurface(
-    field, this->Opt.iso, StepLimits(field, this->Opt.projection.iterations));
+  const SurfaceCallbacks surface =
+    LevelSetSurface(field, this->Opt.iso, StepLimits(field, this->Opt.projection.iterations));
   RemeshOptions options;
   options.targetEdgeLength = this->TargetLength(field);
   options.iterations = iterations;
   options.relaxation = relaxation;
   options.maxVertices = this->MaxVertices;
+  options.qualityAngle = this->Opt.remeshing.qualityAngle;
+  options.maxIterations = this->Opt.remeshing.maxIterations;
   const RemeshCounts counts = surftrack::Remesh(m, options, surface, parallelFor);
   this->Unpack(std::move(m)); // unchanged when the remesher refused the input
   this->Change.splits += counts.splits;

@@ -160,8 +160,8 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
     {
       nextToGhost = nextToGhost || !owned[s.Ring.neighbours[k]];
     }
-    m.locked[i] = !owned[i] || nextToGhost || s.Stat[i] == VertexStatus::OutsideGrid ||
-      !s.X[i].allFinite();
+    m.locked[i] =
+      !owned[i] || nextToGhost || s.Stat[i] == VertexStatus::OutsideGrid || !s.X[i].allFinite();
   }
   m.points = std::move(s.X);
   m.ids = part.Ids();
@@ -193,7 +193,8 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
   m.pointChannels.push_back(std::move(velocity));
   m.pointChannels.push_back({ "Residual", 1, ChannelMode::Linear, std::move(s.Res) });
   m.pointChannels.push_back({ "Determinacy", 1, ChannelMode::Linear, std::move(s.Det) });
-  m.pointChannels.push_back({ "FairingDisplacement", 1, ChannelMode::Linear, std::move(s.FairDisp) });
+  m.pointChannels.push_back(
+    { "FairingDisplacement", 1, ChannelMode::Linear, std::move(s.FairDisp) });
   m.pointChannels.push_back(std::move(status));
   m.cellChannels.push_back({ "input cell", 1, ChannelMode::Parent, std::move(cells) });
 
@@ -281,19 +282,21 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
 
   RemeshOptions options;
   options.targetEdgeLength = this->T.TargetLength(field);
-  options.iterations = events > 0 || changedTopology ? this->Opt.remeshing.initialIterations
-                                                     : iterations;
+  options.iterations =
+    events > 0 || changedTopology ? this->Opt.remeshing.initialIterations : iterations;
   options.relaxation = relaxation;
   options.flipLockedEdges = false;
   options.maxVertices = this->Cap;
+  options.qualityAngle = this->Opt.remeshing.qualityAngle;
+  options.maxIterations = this->Opt.remeshing.maxIterations;
   m.active = std::move(active);
   // A projection the window cannot serve (a long edge's midpoint far off, a vertex that moved
   // out during the step) is refused, as one that finds no surface: counted apart, not as the
   // step's misses (which say that vertices stopped).
   const auto& misses = field.MissCounter();
   const long long missesBefore = misses ? misses->load() : 0;
-  const RemeshCounts counts = Remesh(m,
-    options, LevelSetSurface(field, this->Opt.iso, StepLimits(field, this->Opt.projection.iterations)),
+  const RemeshCounts counts = Remesh(m, options,
+    LevelSetSurface(field, this->Opt.iso, StepLimits(field, this->Opt.projection.iterations)),
     parallelFor);
   if (misses)
   {
@@ -368,8 +371,8 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
     for (size_t c = 0; c < this->Layout.size(); ++c)
     {
       const size_t k = static_cast<size_t>(pc[c].components);
-      o.Carried.insert(o.Carried.end(), pc[c].values.begin() + i * k,
-        pc[c].values.begin() + (i + 1) * k);
+      o.Carried.insert(
+        o.Carried.end(), pc[c].values.begin() + i * k, pc[c].values.begin() + (i + 1) * k);
     }
     if (start)
     {
@@ -383,8 +386,8 @@ bool PartitionTracker::RemeshPass(const GridField& field, int iterations, Relaxa
     const auto& tri = m.triangles[t];
     if (mine[tri[0]] || mine[tri[1]] || mine[tri[2]])
     {
-      tris.push_back({ { m.ids[tri[0]], m.ids[tri[1]], m.ids[tri[2]] },
-        static_cast<GlobalId>(cell[t]) });
+      tris.push_back(
+        { { m.ids[tri[0]], m.ids[tri[1]], m.ids[tri[2]] }, static_cast<GlobalId>(cell[t]) });
     }
   }
   std::sort(tris.begin(), tris.end(), [](const GlobalTriangle& a, const GlobalTriangle& b) {

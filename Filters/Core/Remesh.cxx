@@ -311,6 +311,37 @@ void Remesher::Flip()
   }
 }
 
+bool Remesher::TouchBadTriangles()
+{
+  const double cosine = std::cos(this->Opt.qualityAngle * M_PI / 180.0);
+  bool any = false;
+  for (const FH f : this->M.faces())
+  {
+    std::array<VH, 3> v;
+    int k = 0;
+    for (const VH w : this->M.fv_range(f))
+    {
+      v[k++] = w;
+    }
+    bool bad = false;
+    for (k = 0; k < 3 && !bad; ++k)
+    {
+      const Vec3 p = this->P(v[k]);
+      const Vec3 a = this->P(v[(k + 1) % 3]) - p, b = this->P(v[(k + 2) % 3]) - p;
+      bad = a.dot(b) > cosine * a.norm() * b.norm(); // the angle at v[k] is below the limit
+    }
+    if (bad)
+    {
+      for (const VH w : v)
+      {
+        this->Touch(w);
+      }
+      any = true;
+    }
+  }
+  return any;
+}
+
 void Remesher::Relax()
 {
   const size_t n = this->M.n_vertices();
@@ -481,8 +512,14 @@ RemeshCounts Remesh(SurfaceMesh& mesh, const RemeshOptions& options,
   {
     return counts;
   }
-  for (int it = 0; it < options.iterations; ++it)
+  const int most = std::max(options.iterations, options.maxIterations);
+  for (int it = 0; it < most; ++it)
   {
+    const bool bad = options.qualityAngle > 0.0 && r.TouchBadTriangles();
+    if (it >= options.iterations && !bad)
+    {
+      break;
+    }
     r.SplitLong();
     r.CollapseShort();
     if (options.flips)

@@ -19,6 +19,10 @@
 //     it (the caller's normal), to the area-weighted centroid of its triangles' centroids, and no
 //     farther than its own one-ring fan (the move is halved until it lands in a fan triangle);
 //  5. projection onto the surface (the caller's callback).
+// Optionally (RemeshOptions::qualityAngle) the vertices of triangles with a smaller angle are
+// relaxed at each iteration, and iterations continue while such triangles remain (up to
+// maxIterations): a surface that thins fast (a neck about to pinch) squeezes triangles faster
+// than one iteration per step mends them.
 // The surface is known only through the two callbacks, so the remesher knows nothing of grids.
 //
 // Attributes. Point attributes are channels of doubles, each Linear or Nearest:
@@ -66,7 +70,7 @@ namespace surftrack
 /// How a channel's values are carried when vertices or triangles are created.
 enum class ChannelMode
 {
-  Linear, ///< interpolated (floating-point arrays, texture coordinates, the tracker's arrays)
+  Linear,  ///< interpolated (floating-point arrays, texture coordinates, the tracker's arrays)
   Nearest, ///< copied, never blended (integer and categorical arrays)
   /// Cell channels only: copied from the triangle a new one comes from (on a flip, from the
   /// first of the two), never blended, and not a border that flips keep (e.g. the input cell a
@@ -137,6 +141,11 @@ struct RemeshOptions
   /// Whether step 3 flips edges with a locked endpoint (false: a locked vertex's edges and
   /// triangles change only where a neighbour collapses onto it or an edge beside it splits).
   bool flipLockedEdges = true;
+  /// Triangles with an angle below this (degrees; 0: none) are bad: at each iteration their
+  /// vertices are relaxed as touched ones (Relaxation::Touched), and while some remain after
+  /// `iterations`, further iterations run, up to maxIterations in all.
+  double qualityAngle = 0.0;
+  int maxIterations = 0; ///< 0: `iterations`
 };
 
 /// What one Remesh() call did.

@@ -68,6 +68,9 @@ public:
   void Relax();
   void Project();
   void Extract();
+  /// Marks the vertices of triangles with an angle below options.qualityAngle as touched;
+  /// whether there were any.
+  bool TouchBadTriangles();
 
 private:
   Vec3 P(VH v) const { return ToEigen(this->M.point(v)); }

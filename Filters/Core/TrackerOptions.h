@@ -140,6 +140,12 @@ struct RemeshingOptions
   int initialIterations = 5;
   /// Remeshing iterations after a step (the mesh is nearly right already).
   int stepIterations = 1;
+  /// A triangle with an angle below this (degrees) is relaxed at each remeshing iteration, and
+  /// while one remains, iterations continue up to maxIterations (Remesh.h: qualityAngle). Only
+  /// squeezed triangles: one whose edges all lie in [4/5, 4/3] L has no angle below 33.6
+  /// degrees, and each relaxation resamples the labels a vertex carries.
+  double qualityAngle = 20.0;
+  int maxIterations = 2;
   /// Where the mesh and the field disagree (they fuse or split), replace the mesh there by the
   /// field's contour (Topology.h) and remesh it there (also with remeshing off: the rest of the
   /// mesh is then left as it is). Needs a contour callback in MeshTracker::Start.
