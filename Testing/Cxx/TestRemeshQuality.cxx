@@ -208,8 +208,59 @@ void Run(const Shape& shape)
 }
 }
 
+// A band of the sphere squeezed along the surface (as a neck that thins within one step): the
+// quality pass (RemeshOptions::qualityAngle) relaxes the squeezed triangles and runs a second
+// iteration, where one plain iteration leaves slivers; on a mesh without a bad triangle it
+// changes nothing (bitwise the plain remesh).
+void TestSqueezed()
+{
+  const auto sphere = [](const Vec3& x) { return x.norm() - 0.6; };
+  const surftrack::GridField field = surftrack_test::SampleField(sphere, N, Lo, Hi);
+  const surftrack::SurfaceCallbacks surface = surftrack_test::LevelSetSurface(field);
+  surftrack::RemeshOptions options;
+  options.targetEdgeLength = surftrack::AutomaticEdgeLength(field.MeanSpacing());
+  surftrack::SurfaceMesh good = Contour(field);
+  surftrack::Remesh(good, options, surface);
+
+  surftrack::RemeshOptions plain = options, quality = options;
+  plain.iterations = quality.iterations = 1;
+  plain.relaxation = quality.relaxation = surftrack::Relaxation::Touched;
+  quality.qualityAngle = 20.0;
+  quality.maxIterations = 2;
+  surftrack::SurfaceMesh a = good, b = good;
+  surftrack::Remesh(a, plain, surface);
+  surftrack::Remesh(b, quality, surface);
+  Check(a.points == b.points && a.triangles == b.triangles,
+    "no triangle below the quality angle: bitwise the plain remesh");
+
+  surftrack::SurfaceMesh squeezed = good;
+  for (Vec3& p : squeezed.points)
+  {
+    if (std::abs(p[2]) < 0.3)
+    {
+      p[2] *= 0.35; // towards the equator, then back onto the sphere
+      p *= 0.6 / p.norm();
+    }
+  }
+  const surftrack::MeshQuality q0 = surftrack::MeasureQuality(squeezed.points, squeezed.triangles);
+  surftrack::SurfaceMesh c = squeezed, d = squeezed;
+  const surftrack::RemeshCounts cc = surftrack::Remesh(c, plain, surface);
+  const surftrack::RemeshCounts cd = surftrack::Remesh(d, quality, surface);
+  const surftrack::MeshQuality qc = surftrack::MeasureQuality(c.points, c.triangles);
+  const surftrack::MeshQuality qd = surftrack::MeasureQuality(d.points, d.triangles);
+  std::printf("squeezed band: min-angle p1 %.2f deg (min %.2f); one plain iteration %.2f (min "
+              "%.2f, %ld operations), with the quality pass %.2f (min %.2f, %ld operations)\n",
+    q0.minAngleP1, q0.minAngleMin, qc.minAngleP1, qc.minAngleMin,
+    cc.splits + cc.collapses + cc.flips, qd.minAngleP1, qd.minAngleMin,
+    cd.splits + cd.collapses + cd.flips);
+  Check(qc.minAngleP1 < 20.0, "the squeeze is beyond one plain iteration", qc.minAngleP1, 20.0);
+  Check(qd.minAngleP1 >= 20.0, "the quality pass mends it: min-angle p1 >= 20 deg", qd.minAngleP1,
+    20.0);
+}
+
 int main()
 {
+  TestSqueezed();
   const Shape sphere{ "sphere", [](const Vec3& x) { return x.norm() - 0.6; },
     [](const Vec3& x) { return x.norm() - 0.6; } };
   const auto torus = [](const Vec3& x) {
