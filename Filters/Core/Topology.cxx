@@ -70,6 +70,7 @@ private:
   // The old mesh's points (finite ones) for closest-point queries, and each vertex's triangles.
   PointQuery Query;
   std::vector<int> QueryIndex, Offsets, Incident;
+  std::vector<char> Marked; // per old vertex: its triangles were looked at in this query
 };
 
 bool Replacement::Closest(const Vec3& x, int& triangle, std::array<double, 3>& w)
@@ -95,6 +96,7 @@ bool Replacement::Closest(const Vec3& x, int& triangle, std::array<double, 3>& w
       }
     }
     std::partial_sum(this->Offsets.begin(), this->Offsets.end(), this->Offsets.begin());
+    this->Marked.assign(this->M.points.size(), 0);
     this->Incident.resize(this->Offsets.back());
     std::vector<int> fill(this->Offsets.begin(), this->Offsets.end() - 1);
     for (size_t f = 0; f < this->M.triangles.size(); ++f)
@@ -113,11 +115,27 @@ bool Replacement::Closest(const Vec3& x, int& triangle, std::array<double, 3>& w
        radius *= 2.0)
   {
     this->Query(x, radius, ids);
+    // Each triangle once (at the first of its corners found): a repeat has the same distance,
+    // and only a strictly closer triangle replaces the best, so the answer is the same.
+    const auto repeat = [&](int f, int corner) {
+      for (const int c : this->M.triangles[f])
+      {
+        if (c != corner && this->Marked[c])
+        {
+          return true;
+        }
+      }
+      return false;
+    };
     for (const int q : ids)
     {
       const int v = this->QueryIndex[q];
       for (int k = this->Offsets[v]; k < this->Offsets[v + 1]; ++k)
       {
+        if (repeat(this->Incident[k], v))
+        {
+          continue;
+        }
         const Triangle& t = this->M.triangles[this->Incident[k]];
         std::array<double, 3> wk;
         const double d = ClosestOnTriangle(
@@ -129,6 +147,11 @@ bool Replacement::Closest(const Vec3& x, int& triangle, std::array<double, 3>& w
           w = wk;
         }
       }
+      this->Marked[v] = 1;
+    }
+    for (const int q : ids)
+    {
+      this->Marked[this->QueryIndex[q]] = 0;
     }
   }
   return triangle >= 0;
