@@ -286,7 +286,8 @@ public:
    * Remeshing (Botsch and Kobbelt's isotropic remeshing on OpenMesh's half-edge operations,
    * Filters/Core/Remesh.h): the initial mesh is remeshed to edge length TargetEdgeLength (its
    * slivers become good triangles), and after each step where an edge left [4/5, 4/3] of it the
-   * mesh is split, collapsed, flipped and relaxed there. When on, **the output's point and cell
+   * mesh is split, collapsed, flipped and relaxed there (a triangle squeezed below 20 degrees is
+   * relaxed too, with a second iteration while one remains). When on, **the output's point and cell
    * counts change** and its points are not in the input's order: every point array of the input
    * and of the tracker is interpolated (integer arrays are copied from the nearest vertex,
    * never blended), cell arrays are carried, and the point array TrackedPointId follows the
