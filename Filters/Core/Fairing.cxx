@@ -12,38 +12,56 @@ MeshRings BuildRings(
   const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles)
 {
   const int nv = static_cast<int>(points.size());
-  std::vector<std::pair<int, int>> directed;
-  directed.reserve(triangles.size() * 6);
+  // Each edge in both directions, bucketed by its first vertex (a counting sort), then each
+  // vertex's neighbours sorted and made unique: the directed edges in (a, b) order.
+  std::vector<int> count(nv + 1, 0);
   for (const auto& t : triangles)
   {
     for (int e = 0; e < 3; ++e)
     {
-      const int a = t[e];
-      const int b = t[(e + 1) % 3];
-      if (a == b)
+      const int a = t[e], b = t[(e + 1) % 3];
+      if (a != b)
       {
-        continue;
+        ++count[a + 1];
+        ++count[b + 1];
       }
-      directed.emplace_back(a, b);
-      directed.emplace_back(b, a);
     }
-  }
-  std::sort(directed.begin(), directed.end());
-  directed.erase(std::unique(directed.begin(), directed.end()), directed.end());
-
-  MeshRings rings;
-  rings.offsets.assign(nv + 1, 0);
-  rings.neighbours.reserve(directed.size());
-  rings.restLengths.reserve(directed.size());
-  for (const auto& [a, b] : directed)
-  {
-    ++rings.offsets[a + 1];
-    rings.neighbours.push_back(b);
-    rings.restLengths.push_back((points[a] - points[b]).norm());
   }
   for (int i = 0; i < nv; ++i)
   {
-    rings.offsets[i + 1] += rings.offsets[i];
+    count[i + 1] += count[i];
+  }
+  std::vector<int> bucket(count[nv]);
+  std::vector<int> fill(count.begin(), count.end() - 1);
+  for (const auto& t : triangles)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      const int a = t[e], b = t[(e + 1) % 3];
+      if (a != b)
+      {
+        bucket[fill[a]++] = b;
+        bucket[fill[b]++] = a;
+      }
+    }
+  }
+
+  MeshRings rings;
+  rings.offsets.assign(nv + 1, 0);
+  rings.neighbours.reserve(bucket.size() / 2);
+  rings.restLengths.reserve(bucket.size() / 2);
+  for (int a = 0; a < nv; ++a)
+  {
+    const auto first = bucket.begin() + count[a];
+    auto last = bucket.begin() + count[a + 1];
+    std::sort(first, last);
+    last = std::unique(first, last);
+    for (auto it = first; it != last; ++it)
+    {
+      rings.neighbours.push_back(*it);
+      rings.restLengths.push_back((points[a] - points[*it]).norm());
+    }
+    rings.offsets[a + 1] = static_cast<int>(rings.neighbours.size());
   }
   return rings;
 }
