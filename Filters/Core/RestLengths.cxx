@@ -8,27 +8,39 @@ namespace surftrack
 void CarryRestLengths(MeshRings& rings, const std::vector<std::int64_t>& ids,
   const std::vector<Vec3>& points, const MeshRings& old, const std::vector<std::int64_t>& oldIds)
 {
-  // The old directed edges by their ids, sorted, for binary search.
-  using Edge = std::pair<std::pair<std::int64_t, std::int64_t>, double>;
-  std::vector<Edge> before;
-  before.reserve(old.neighbours.size());
-  for (size_t i = 0; i + 1 < old.offsets.size() && i < oldIds.size(); ++i)
+  // The old vertices by id (ids are unique), for binary search; an edge's old rest length is
+  // then found in its first vertex's old ring.
+  const size_t nOld = std::min(oldIds.size(), old.offsets.empty() ? 0 : old.offsets.size() - 1);
+  std::vector<std::pair<std::int64_t, int>> byId;
+  byId.reserve(nOld);
+  for (size_t i = 0; i < nOld; ++i)
   {
-    for (int e = old.offsets[i]; e < old.offsets[i + 1]; ++e)
-    {
-      before.push_back({ { oldIds[i], oldIds[old.neighbours[e]] }, old.restLengths[e] });
-    }
+    byId.emplace_back(oldIds[i], static_cast<int>(i));
   }
-  std::sort(before.begin(), before.end());
+  std::sort(byId.begin(), byId.end());
+  const auto oldIndex = [&byId](std::int64_t id) {
+    const auto it = std::lower_bound(byId.begin(), byId.end(), std::make_pair(id, -1));
+    return it != byId.end() && it->first == id ? it->second : -1;
+  };
   for (size_t i = 0; i + 1 < rings.offsets.size() && i < ids.size(); ++i)
   {
+    const int oi = oldIndex(ids[i]);
     for (int e = rings.offsets[i]; e < rings.offsets[i + 1]; ++e)
     {
       const int j = rings.neighbours[e];
-      const std::pair<std::int64_t, std::int64_t> key{ ids[i], ids[j] };
-      const auto it = std::lower_bound(before.begin(), before.end(), Edge{ key, -1.0 });
-      rings.restLengths[e] =
-        it != before.end() && it->first == key ? it->second : (points[i] - points[j]).norm();
+      double length = (points[i] - points[j]).norm();
+      if (oi >= 0)
+      {
+        for (int k = old.offsets[oi]; k < old.offsets[oi + 1]; ++k)
+        {
+          if (oldIds[old.neighbours[k]] == ids[j])
+          {
+            length = old.restLengths[k];
+            break;
+          }
+        }
+      }
+      rings.restLengths[e] = length;
     }
   }
 }
