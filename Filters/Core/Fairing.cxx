@@ -14,37 +14,33 @@ MeshRings BuildRings(
   const int nv = static_cast<int>(points.size());
   // Each edge in both directions, bucketed by its first vertex (a counting sort), then each
   // vertex's neighbours sorted and made unique: the directed edges in (a, b) order.
-  std::vector<int> count(nv + 1, 0);
-  for (const auto& t : triangles)
-  {
-    for (int e = 0; e < 3; ++e)
+  const auto forEachEdge = [&triangles](auto&& f) {
+    for (const auto& t : triangles)
     {
-      const int a = t[e], b = t[(e + 1) % 3];
-      if (a != b)
+      for (int e = 0; e < 3; ++e)
       {
-        ++count[a + 1];
-        ++count[b + 1];
+        if (t[e] != t[(e + 1) % 3])
+        {
+          f(t[e], t[(e + 1) % 3]);
+        }
       }
     }
-  }
+  };
+  std::vector<int> count(nv + 1, 0);
+  forEachEdge([&count](int a, int b) {
+    ++count[a + 1];
+    ++count[b + 1];
+  });
   for (int i = 0; i < nv; ++i)
   {
     count[i + 1] += count[i];
   }
   std::vector<int> bucket(count[nv]);
   std::vector<int> fill(count.begin(), count.end() - 1);
-  for (const auto& t : triangles)
-  {
-    for (int e = 0; e < 3; ++e)
-    {
-      const int a = t[e], b = t[(e + 1) % 3];
-      if (a != b)
-      {
-        bucket[fill[a]++] = b;
-        bucket[fill[b]++] = a;
-      }
-    }
-  }
+  forEachEdge([&](int a, int b) {
+    bucket[fill[a]++] = b;
+    bucket[fill[b]++] = a;
+  });
 
   MeshRings rings;
   rings.offsets.assign(nv + 1, 0);

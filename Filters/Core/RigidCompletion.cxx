@@ -48,6 +48,21 @@ PointQuery ExhaustiveSearch(const std::vector<Vec3>& points)
   };
 }
 
+namespace
+{
+// Sample j into point i's neighbourhood (the last one in n) when it lies within the radius,
+// weighted (1 - d^2/R^2)^2.
+void AddIfWithin(const std::vector<Vec3>& X, std::size_t i, int j, Neighbourhoods& n)
+{
+  const double q = (X[j] - X[i]).squaredNorm() / (n.radius * n.radius);
+  if (q < 1.0)
+  {
+    n.samples.push_back(j);
+    n.weights.push_back((1.0 - q) * (1.0 - q));
+  }
+}
+}
+
 Neighbourhoods MaterialNeighbourhoods(
   const std::vector<Vec3>& X, double radius, const NeighbourSearch& search)
 {
@@ -110,13 +125,7 @@ Neighbourhoods MaterialNeighbourhoods(
     {
       for (int s : around[cover[next]])
       {
-        const int j = sampleIds[s];
-        const double q = (X[j] - X[i]).squaredNorm() / (radius * radius);
-        if (q < 1.0)
-        {
-          n.samples.push_back(j);
-          n.weights.push_back((1.0 - q) * (1.0 - q));
-        }
+        AddIfWithin(X, i, sampleIds[s], n);
       }
       ++next;
     }
@@ -137,12 +146,7 @@ Neighbourhoods MakeNeighbourhoods(
     std::sort(ids.begin(), ids.end()); // a fixed order: sums do not depend on the locator
     for (int j : ids)
     {
-      const double q = (X[j] - X[i]).squaredNorm() / (radius * radius);
-      if (q < 1.0)
-      {
-        n.samples.push_back(j);
-        n.weights.push_back((1.0 - q) * (1.0 - q));
-      }
+      AddIfWithin(X, i, j, n);
     }
     n.offsets[i + 1] = static_cast<int>(n.samples.size());
   }
