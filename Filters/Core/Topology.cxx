@@ -401,6 +401,34 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
       return false; // (the whole contour may have edges of its own, where it leaves the grid)
     }
   }
+  // The stitched mesh must be manifold and consistently oriented: no edge taken twice in one
+  // direction (a strip between chains that do not correspond can close a small hole with a cone
+  // on a vertex of another strip). Otherwise the region grows, as when the chains do not match
+  // (the remesher would make the offending triangles separate pieces).
+  std::unordered_set<std::uint64_t> fresh;
+  const auto directed = [](int a, int b) {
+    return static_cast<std::uint64_t>(a) << 32 | static_cast<std::uint32_t>(b);
+  };
+  for (size_t f = kept.size(); f < tris.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (!fresh.insert(directed(tris[f][k], tris[f][(k + 1) % 3])).second)
+      {
+        return false;
+      }
+    }
+  }
+  for (size_t f = 0; f < kept.size(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (fresh.count(directed(tris[f][k], tris[f][(k + 1) % 3])))
+      {
+        return false;
+      }
+    }
+  }
 
   // The new mesh: old vertices and triangles with their values, the contour's and the strips'
   // with values carried from the closest point of the old mesh.

@@ -316,6 +316,45 @@ class Remeshing(unittest.TestCase):
         self.assertGreaterEqual(on[-1][4], 0.72)
         self.assertGreater(on[-1][4], off[-1][4] + 0.07, 'labels better than without')
 
+    def test_drop_remeshed_stays_one_manifold_surface(self):
+        """The same drop with Remeshing and TopologyChange on and rigid completion (the
+        distributed test's setup, Testing/Parallel/TestParallelRemeshing.py): at every frame the
+        mesh is manifold and consistently oriented (no edge taken twice in one direction) and
+        has the field's components. A topology event's strip between seam chains that do not
+        correspond once closed a three-edge hole with a cone on a vertex of another strip (an
+        edge with four triangles); the remesher then made those triangles pieces of their own,
+        and the mesh had 3 components at t = 0.32 where the field has 1. Such a stitch is now
+        refused and the region grows."""
+        import fluid
+        from surfacetracking import vtkMetaballField
+        pvd = os.path.join(fluid.ROOT, 'Testing', 'Data', 'Fluids', 'tinydrop', 'particles.pvd')
+        source = fluid.particle_series.ParticleSeries(pvd)
+        field = vtkMetaballField()  # as the distributed test's (automatic bounds)
+        field.SetInputConnection(source.GetOutputPort())
+        field.SetDefaultRadius(0.03)
+        field.SetThreshold(0.4)
+        field.SetSampleSpacing(0.01)
+        field.UpdateTimeStep(source.times[0])
+        tr = vtkSurfaceTracker()
+        tr.SetInputConnection(field.GetOutputPort())
+        tr.SetSurfaceData(contour(field.GetOutput()))
+        tr.SetRemeshing(True)
+        tr.SetTopologyChange(True)
+        tr.SetVelocityMethod(vtkSurfaceTracker.RIGID_COMPLETION)
+        events = 0
+        for t in source.times:
+            tr.UpdateTimeStep(t)
+            out = tr.GetOutput()
+            cells = vtk_to_numpy(out.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+            edges = np.concatenate([cells[:, [0, 1]], cells[:, [1, 2]], cells[:, [2, 0]]])
+            self.assertEqual(len(np.unique(edges, axis=0)), len(edges),
+                             f'an edge taken twice in one direction at t = {t}')
+            self.assertEqual(vtkSurfaceMeshMeasures.CountComponents(out),
+                             vtkSurfaceMeshMeasures.CountComponents(contour(field.GetOutput())),
+                             f'components at t = {t}')
+            events += int(vtk_to_numpy(out.GetFieldData().GetArray('TopologyEvents')).sum())
+        self.assertGreater(events, 0)
+
 
 if __name__ == '__main__':
     unittest.main()
