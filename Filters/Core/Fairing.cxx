@@ -137,32 +137,64 @@ bool SpringMove(const GridField& field, const MeshRings& rings, const std::vecto
 }
 
 // True when the projection of a fairing move left z on the surface (or on the way to it).
-bool Projected(const GridField& field, double iso, const ProjectionLimits& limits, Vec3& z)
+// converged: whether it stopped within the tolerance; then `gradient` is the field's gradient
+// where its last Newton step started, at most the tolerance from z.
+bool Projected(const GridField& field, double iso, const ProjectionLimits& limits, Vec3& z,
+  bool& converged, Vec3& gradient)
 {
-  const ProjectionResult pr =
-    ProjectOntoLevelSet(field, iso, z, limits.iterations, limits.tolerance, limits.maxStep);
-  return (pr == ProjectionResult::Converged || pr == ProjectionResult::NotConverged) &&
-    z.allFinite();
+  const ProjectionResult pr = ProjectOntoLevelSet(
+    field, iso, z, limits.iterations, limits.tolerance, limits.maxStep, &gradient);
+  converged = pr == ProjectionResult::Converged;
+  return (converged || pr == ProjectionResult::NotConverged) && z.allFinite();
 }
 
-// The paper's scheme: the tangent plane at each pass's start, a projection at its end.
+bool Projected(const GridField& field, double iso, const ProjectionLimits& limits, Vec3& z)
+{
+  bool converged = false;
+  Vec3 gradient;
+  return Projected(field, iso, limits, z, converged, gradient);
+}
+
+// The paper's scheme: the tangent plane at each pass's start, a projection at its end. A vertex
+// whose last projection converged takes the plane from that projection's last gradient, at most
+// the tolerance (ProjectionLimits) from where it left the vertex, instead of evaluating the field
+// there again: one evaluation fewer per vertex and pass, and a plane that differs from the one
+// at the vertex by the field's curvature times the tolerance.
 void FairEachPass(const GridField& field, double iso, const MeshRings& rings,
   const std::vector<double>& strength, int iterations, const ProjectionLimits& projection,
   std::vector<Vec3>& X, const ParallelFor& parallelFor, const Distribution& distribution)
 {
   std::vector<Vec3> next(X.size());
+  std::vector<Vec3> normals(X.size());    // vertex i's unit normal, where planeKnown[i]
+  std::vector<char> planeKnown(X.size()); // each vertex reads and writes only its own entries
   for (int it = 0; it < iterations; ++it)
   {
     parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
       for (std::size_t i = begin; i < end; ++i)
       {
         next[i] = X[i];
-        Vec3 n, z;
-        if (distribution.Owns(i) && strength[i] > 0.0 && rings.offsets[i] != rings.offsets[i + 1] &&
-          UnitNormal(field, X[i], n) && SpringMove(field, rings, X, i, n, strength[i], z) &&
-          Projected(field, iso, projection, z))
+        if (!distribution.Owns(i) || !(strength[i] > 0.0) ||
+          rings.offsets[i] == rings.offsets[i + 1])
+        {
+          continue;
+        }
+        if (!planeKnown[i] && !UnitNormal(field, X[i], normals[i]))
+        {
+          continue;
+        }
+        planeKnown[i] = 1;
+        Vec3 z, g;
+        bool converged = false;
+        if (SpringMove(field, rings, X, i, normals[i], strength[i], z) &&
+          Projected(field, iso, projection, z, converged, g))
         {
           next[i] = z;
+          const double gnorm = g.norm();
+          planeKnown[i] = converged && gnorm > 0.0 && std::isfinite(gnorm);
+          if (planeKnown[i])
+          {
+            normals[i] = g / gnorm;
+          }
         }
       }
     });

@@ -9,17 +9,18 @@
 //     (the minimiser of sum_j (|x - p_j| - L_ij)^2 satisfies x = y);
 //  3. move x_i a fraction s_i of the way to y (s_i = stiffness, or per-vertex strengths), and
 //     pull it back onto the surface with the Newton projection of paper Eq. 12.
-// That is the paper's scheme (FairingProjection::EachPass): about three evaluations of the field
-// per vertex and pass, one for the tangent plane and about two for the projection. The default,
-// FairingProjection::NewtonStep, ends each pass with one Newton step instead, takes the next
-// pass's tangent plane from the gradient of that step, and projects after the last pass: about
-// 1.2 evaluations per vertex and pass, and the paper's result to far below the fairing's own
-// displacement (the relaxed point is within the curvature times the square of the pass's move
-// of the surface, and one step takes it there to the square of that). FairingProjection::Once
-// takes each vertex's tangent plane once, at the start: every pass moves the vertices within
-// their own planes (step 3 without the projection; y lies in the plane), one projection after
-// the last pass; about 4 evaluations per vertex in all, and a result that differs from the
-// paper's by the curvature times the square of the whole fairing displacement.
+// That is the paper's scheme (FairingProjection::EachPass, the default): about two evaluations
+// of the field per vertex and pass, those of the projection (its last gradient, within the
+// projection's tolerance of the vertex, gives the next pass's tangent plane; only the first pass
+// evaluates the field for it). FairingProjection::NewtonStep ends each pass with one Newton step
+// instead, takes the next pass's tangent plane from the gradient of that step, and projects after
+// the last pass: about 1.2 evaluations per vertex and pass, and the paper's result to far below
+// the fairing's own displacement (the relaxed point is within the curvature times the square of
+// the pass's move of the surface, and one step takes it there to the square of that).
+// FairingProjection::Once takes each vertex's tangent plane once, at the start: every pass moves
+// the vertices within their own planes (step 3 without the projection; y lies in the plane), one
+// projection after the last pass; about 4 evaluations per vertex in all, and a result that
+// differs from the paper's by the curvature times the square of the whole fairing displacement.
 // docs/METHOD.md "Mesh fairing" has what each does to the experiments' errors.
 #ifndef SurfaceTracking_Fairing_h
 #define SurfaceTracking_Fairing_h

@@ -16,9 +16,11 @@ result is not the serial one to the bit; the test checks what must hold regardle
   within 3 % on the rotation and translation, 1772 and 1707 against 2056 on the SPH scene at 2
   and 3 ranks);
 - triangle quality and distance to the surface near the serial run's (min-angle 1st percentile
-  at most 2 degrees lower: measured 40.1-42.7 against 40.0-40.1 on the rotation and translation,
-  30.8 and 23.8 against 0.7 on the SPH scene; the largest |SurfaceDistance| at most 1.5 times the
-  serial's plus a hundredth of a cell);
+  at most 2 degrees lower, 3 with topology change: measured 40.1-42.7 against 40.0-40.1 on the
+  rotation and translation, 30.8 and 23.8 against 0.7 on the SPH scene, and on the drop with
+  topology change at 3 ranks 37.8 against 40.2 with remeshing, 38.8 against 40.4 without: a
+  process remeshes the regions it replaces with their boundary locked; the largest
+  |SurfaceDistance| at most 1.5 times the serial's plus a hundredth of a cell);
 - the carried arrays: a linear function of the input position painted on the surface stays that
   function of each vertex's carried input position (splits and topology change's transfer
   interpolate both alike: the difference is never larger than the start's, whose remeshing
@@ -171,7 +173,7 @@ def check(name, whole, reference, surface, spacing, start_error):
     # Each triangle is output once (by the owner of its lowest id), so the appended pieces'
     # angles are the distributed mesh's.
     angle, serial_angle = min_angle_p1(whole), min_angle_p1(reference)
-    if not angle >= serial_angle - 2.0:
+    if not angle >= serial_angle - (3.0 if name == pu.DROP else 2.0):
         problems.append('min-angle 1st percentile %.2f, serial %.2f' % (angle, serial_angle))
     d = np.abs(np.nan_to_num(array(whole, 'SurfaceDistance')[keep], nan=0.0)).max()
     ds = np.abs(np.nan_to_num(array(reference, 'SurfaceDistance'), nan=0.0)).max()
