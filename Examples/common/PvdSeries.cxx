@@ -278,7 +278,10 @@ void PvdSeriesWriter::Write(vtkPolyData* mesh, std::size_t k, double t)
   writer->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, errors);
   writer->SetInputData(mesh);
   writer->SetFileName(file.string().c_str());
-  writer->SetDataModeToBinary(); // inline (zlib, base64), not appended: see the header
+  writer->SetDataModeToBinary(); // inline (base64), not appended: see the header
+  // LZ4: a quarter of zlib's time for a fifth more bytes (the tracker's arrays are floats, which
+  // zlib hardly compresses); ParaView and VTK read either.
+  writer->SetCompressorTypeToLZ4();
   if (!writer->Write() || errors->Failed())
   {
     throw std::runtime_error(

@@ -4,9 +4,10 @@
  *
  * Reading: ReadPvdCollection() lists the frames, MakePvdSeriesSource() serves them as a temporal
  * vtkImageData source (TemporalImageSource) that reads each .vti frame when it is requested.
- * Writing: PvdSeriesWriter writes meshes as .vtp files with inline binary data, never appended:
- * VTK before 9.3.1 cannot read appended data with current expat libraries (expat 2.6, and the
- * security updates of older ones such as Debian 12's), and these files are meant to be read back.
+ * Writing: PvdSeriesWriter writes meshes as .vtp files with inline binary data (LZ4), never
+ * appended: VTK before 9.3.1 cannot read appended data with current expat libraries (expat 2.6, and
+ * the security updates of older ones such as Debian 12's), and these files are meant to be read
+ * back.
  */
 #ifndef SurfaceTracking_PvdSeries_h
 #define SurfaceTracking_PvdSeries_h
