@@ -112,6 +112,27 @@ void TestScheme(const char* name, const GridField& field, const Band& band, doub
   }
 }
 
+// EachPass takes a pass's tangent plane from the previous pass's last projection gradient, at
+// most the projection's tolerance from the vertex (Fairing.cxx); ten single-pass calls each
+// evaluate the field at the vertices for it. On a sphere (whose normal turns with the position)
+// the two agree to the tolerance times the fairing's reach, and are not the same to the bit (so
+// that the reuse is what ran).
+void TestPlanesFromProjection(const GridField& field, const Band& band)
+{
+  const MeshRings rings = BuildRings(band.regular, band.triangles);
+  const ProjectionLimits limits{ 10, 1e-9, 0.5 };
+  std::vector<Vec3> together = band.jittered, apart = band.jittered;
+  FairMesh(field, 0.0, rings, band.strength, 10, FairingProjection::EachPass, limits, together);
+  for (int pass = 0; pass < 10; ++pass)
+  {
+    FairMesh(field, 0.0, rings, band.strength, 1, FairingProjection::EachPass, limits, apart);
+  }
+  const double d = Largest(together, apart);
+  std::printf("planes from the projection: ten passes against ten calls of one, %.2e apart\n", d);
+  CheckSmall(d, 1e-10, "planes from the last projection agree with planes evaluated afresh");
+  Check(d > 0.0, "the planes come from the projection (not evaluated afresh)", d);
+}
+
 // StrainRestLengths: an affine map of the mesh carries the rest lengths to its edge lengths
 // (exactly where no edge is stretched beyond [1/2, 2]), a rotation leaves them as they were, and
 // an end without a valid map keeps its edges' lengths.
@@ -213,6 +234,7 @@ int main()
   });
   TestScheme("sphere", sphere, band, 0.05);
   TestStrainRestLengths(band);
+  TestPlanesFromProjection(sphere, band);
   TestBoundFairing(sphere, band);
   return surftrack_test::Finish("TestCoreFairing");
 }
