@@ -262,7 +262,7 @@ public:
 
   ///@{
   /// When fairing puts its vertices back onto the surface: after every pass (PROJECT_EACH_PASS,
-  /// the paper's scheme, about three field evaluations per vertex and pass); by one Newton step
+  /// the paper's scheme, about two field evaluations per vertex and pass); by one Newton step
   /// per pass, whose gradient gives the next pass its tangent plane, and a projection after the
   /// last (PROJECT_NEWTON_STEP, about 1.2 evaluations per vertex and pass, the paper's errors on
   /// its scenes but worse labels on an SPH fluid); or once after the last pass, every pass moving

@@ -92,7 +92,9 @@ struct BandFlowOptions
 enum class FairingProjection
 {
   /// The paper's scheme: every pass ends with a Newton projection, and the next pass takes the
-  /// tangent plane at the projected point (about 3 field evaluations per vertex and pass).
+  /// tangent plane at the projected point, from the projection's last gradient when it
+  /// converged (within its tolerance of the point; about 2 field evaluations per vertex and
+  /// pass, the paper's 3 with the plane evaluated afresh).
   EachPass = 0,
   /// Every pass moves the vertices in their tangent planes at the start of fairing; one Newton
   /// projection after the last pass (about 4 field evaluations per vertex for all passes).

@@ -561,7 +561,7 @@
         </EnumerationDomain>
         <Documentation>
           When fairing puts its vertices back onto the surface: after every pass (Each pass,
-          the paper's scheme, about three field evaluations per vertex and pass); once after
+          the paper's scheme, about two field evaluations per vertex and pass); once after
           the last pass, every pass moving the vertices in their tangent planes at the start of
           fairing (Once, about four evaluations per vertex in all); or by one Newton step per
           pass, whose gradient gives the next pass its tangent plane, and a projection after the
