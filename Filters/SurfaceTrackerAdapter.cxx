@@ -25,6 +25,7 @@ TrackerOptions MakeOptions(vtkSurfaceTracker* f)
   o.rigid.neighbourhoodRadius = f->GetNeighbourhoodRadius();
   o.rigid.completionThreshold = f->GetCompletionThreshold();
   o.rigid.rigidDamping = f->GetRigidDamping();
+  o.band.iterations = f->GetBandFlowIterations();
   o.fairing.iterations = f->GetFairingIterations();
   o.fairing.stiffness = f->GetFairingStiffness();
   o.fairing.adaptiveStiffness = f->GetAdaptiveStiffness();

@@ -128,6 +128,7 @@ vtkSurfaceTracker::vtkSurfaceTracker()
   this->NeighbourhoodRadius = defaults.rigid.neighbourhoodRadius;
   this->CompletionThreshold = defaults.rigid.completionThreshold;
   this->RigidDamping = defaults.rigid.rigidDamping;
+  this->BandFlowIterations = defaults.band.iterations;
   this->FairingIterations = defaults.fairing.iterations;
   this->FairingStiffness = defaults.fairing.stiffness;
   this->AdaptiveStiffness = defaults.fairing.adaptiveStiffness;
@@ -688,6 +689,7 @@ void vtkSurfaceTracker::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NeighbourhoodRadius: " << this->NeighbourhoodRadius << "\n";
   os << indent << "CompletionThreshold: " << this->CompletionThreshold << "\n";
   os << indent << "RigidDamping: " << this->RigidDamping << "\n";
+  os << indent << "BandFlowIterations: " << this->BandFlowIterations << "\n";
   os << indent << "Remeshing: " << this->Remeshing << "\n";
   os << indent << "TargetEdgeLength: " << this->TargetEdgeLength << "\n";
   os << indent << "TopologyChange: " << this->TopologyChange << "\n";

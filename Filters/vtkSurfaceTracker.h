@@ -205,6 +205,16 @@ public:
   ///@}
 
   ///@{
+  /// BAND_FLOW: warped Gauss-Newton iterations of each neighbourhood's fit per step. Default 3.
+  /// More carry a fluid surface's attributes farther at first, at a larger velocity error later
+  /// on (Examples/RESULTS.md, over nine runs each: on an SPH dam break 4 iterations carry 75 %
+  /// of the labels at 0.6 s against 64 % with 3, and the velocity error at 1.0 s is 0.97 against
+  /// 0.80); each costs one more sampling of the band per fit sample. In [1, 100].
+  vtkSetClampMacro(BandFlowIterations, int, 1, 100);
+  vtkGetMacro(BandFlowIterations, int);
+  ///@}
+
+  ///@{
   /// Formula for the Gaussian curvature (the mean curvature is the same in both). Default KANATANI.
   vtkSetClampMacro(CurvatureFormula, int, KANATANI, BELYAEV);
   vtkGetMacro(CurvatureFormula, int);
@@ -385,6 +395,7 @@ protected:
   double NeighbourhoodRadius;
   double CompletionThreshold;
   double RigidDamping;
+  int BandFlowIterations;
   bool Remeshing;
   double TargetEdgeLength;
   bool TopologyChange;

@@ -89,6 +89,9 @@ void DefineOptions(CommandLine& cl, Options& o)
     p(&T::SetCompletionThreshold, &T::GetCompletionThreshold), Bounds::AtLeast(0.0));
   cl.Real("--rigid-damping", "D", "rigid: damping of the fitted rotation",
     p(&T::SetRigidDamping, &T::GetRigidDamping), Bounds::In(0.0, 1.0));
+  cl.Integer("--band-flow-iterations", "N",
+    "band: Gauss-Newton iterations of each neighbourhood's fit per step, in [1, 100]",
+    p(&T::SetBandFlowIterations, &T::GetBandFlowIterations), 1, 100);
   cl.Integer("--fairing-iterations", "N", "fairing passes per step, 0 for none",
     p(&T::SetFairingIterations, &T::GetFairingIterations), 0);
   cl.Real("--fairing-stiffness", "S", "spring stiffness, in [0, 1]",

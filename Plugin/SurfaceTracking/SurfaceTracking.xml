@@ -511,6 +511,24 @@
                                    property="VelocityMethod" value="3" />
         </Hints>
       </DoubleVectorProperty>
+      <IntVectorProperty command="SetBandFlowIterations"
+                         default_values="3"
+                         name="BandFlowIterations"
+                         number_of_elements="1"
+                         panel_visibility="advanced">
+        <IntRangeDomain max="100" min="1" name="range" />
+        <Documentation>
+          Band flow: warped Gauss-Newton iterations of each neighbourhood's fit per step. More
+          carry a fluid surface's attributes farther at first, at a larger velocity error later
+          on (on an SPH dam break 4 iterations carry 75 % of the labels at 0.6 s against 64 %
+          with 3); each costs one more sampling of the band per fit sample.
+          In [1, 100]. Default 3.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="VelocityMethod" value="4" />
+        </Hints>
+      </IntVectorProperty>
       <IntVectorProperty command="SetCurvatureFormula"
                          default_values="0"
                          name="CurvatureFormula"
@@ -610,6 +628,7 @@
         <Property name="SingularValueThreshold" />
         <Property name="CompletionThreshold" />
         <Property name="RigidDamping" />
+        <Property name="BandFlowIterations" />
         <Property name="CurvatureFormula" />
         <Property name="LengthScale" />
       </PropertyGroup>

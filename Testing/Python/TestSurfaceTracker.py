@@ -221,6 +221,28 @@ class AccuracyTest(unittest.TestCase):
         # A lone ball: its invisible spin must not be invented.
         self.assertLess(orbit, 0.1)
 
+    def test_band_flow_iterations_converge(self):
+        """BandFlowIterations reaches band flow's fit: one Gauss-Newton iteration leaves the
+        linearisation's error, more converge (measured over a quarter revolution of the
+        rotation, fairing 0: 0.109, 0.0056, 0.0058, 0.0057 % of the ball radius with 1, 2, 3,
+        8 iterations)."""
+        errors = {}
+        for iterations in (1, 3, 8):
+            p = ScenePipeline(vtkPaperSceneSource.ROTATION, grid=40, frames=120, revolutions=0.25)
+            p.tracker.SetBandFlowIterations(iterations)
+            self.assertEqual(p.tracker.GetBandFlowIterations(), iterations)
+            p.tracker.SetFairingIterations(0)
+            e, _ = p.errors_over_time(0.25)
+            errors[iterations] = 100 * e.mean()
+        print('\nband flow, quarter revolution, mean error %% of the radius by iterations: %s'
+              % errors)
+        self.assertGreater(errors[1], 5 * errors[3])
+        self.assertLess(abs(errors[3] - errors[8]), 0.2 * errors[8])
+        tracker = vtkSurfaceTracker()
+        self.assertEqual(tracker.GetBandFlowIterations(), 3)
+        tracker.SetBandFlowIterations(0)
+        self.assertEqual(tracker.GetBandFlowIterations(), 1)
+
     def test_rigid_completion_keeps_translation_exact(self):
         p = ScenePipeline(vtkPaperSceneSource.TRANSLATION, grid=40, frames=48, revolutions=1.0)
         p.tracker.SetVelocityMethodToRigidCompletion()
