@@ -61,16 +61,6 @@ double ClosestOnTriangle(
   return done(1 - v - x, v, x);
 }
 
-namespace
-{
-std::uint64_t Key(int a, int b)
-{
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-    static_cast<std::uint32_t>(b);
-}
-
-}
-
 bool SeamChains(const std::vector<std::array<int, 3>>& tris,
   const std::function<bool(int, int)>& seam, const std::vector<char>& isOld,
   std::vector<Chain>& chains)
@@ -80,7 +70,7 @@ bool SeamChains(const std::vector<std::array<int, 3>>& tris,
   {
     for (int k = 0; k < 3; ++k)
     {
-      directed.insert(Key(t[k], t[(k + 1) % 3]));
+      directed.insert(EdgeKey(t[k], t[(k + 1) % 3]));
     }
   }
   std::unordered_map<int, int> next, incoming;
@@ -89,7 +79,7 @@ bool SeamChains(const std::vector<std::array<int, 3>>& tris,
     for (int k = 0; k < 3; ++k)
     {
       const int u = t[k], v = t[(k + 1) % 3];
-      if (directed.count(Key(v, u)) || !seam(u, v))
+      if (directed.count(EdgeKey(v, u)) || !seam(u, v))
       {
         continue;
       }

@@ -7,11 +7,19 @@
 #include "GridField.h"
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <vector>
 
 namespace surftrack
 {
+/// The key of the directed edge a -> b (vertex indices), for sets of a mesh's half-edges.
+inline std::uint64_t EdgeKey(int a, int b)
+{
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+    static_cast<std::uint32_t>(b);
+}
+
 /// A vertex chain along faceless half-edges v[k] -> v[k+1] (cyclic when closed), so that the gap
 /// it borders is on its left (triangles are counter-clockwise seen from their normal's side).
 struct Chain

@@ -329,8 +329,7 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
   {
     for (int k = 0; k < 3; ++k)
     {
-      before.insert(
-        static_cast<std::uint64_t>(t[k]) << 32 | static_cast<std::uint32_t>(t[(k + 1) % 3]));
+      before.insert(EdgeKey(t[k], t[(k + 1) % 3]));
     }
   }
   const Vec3 lo = blocks.Origin;
@@ -341,8 +340,7 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
   const auto seam = [&](int u, int v) {
     if (isOld[u] && isOld[v])
     {
-      const std::uint64_t a = static_cast<std::uint64_t>(oldOf[u]), b = oldOf[v];
-      return before.count(a << 32 | b) && before.count(b << 32 | a);
+      return before.count(EdgeKey(oldOf[u], oldOf[v])) && before.count(EdgeKey(oldOf[v], oldOf[u]));
     }
     for (int a = 0; a < 3; ++a)
     {
@@ -406,14 +404,11 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
   // on a vertex of another strip). Otherwise the region grows, as when the chains do not match
   // (the remesher would make the offending triangles separate pieces).
   std::unordered_set<std::uint64_t> fresh;
-  const auto directed = [](int a, int b) {
-    return static_cast<std::uint64_t>(a) << 32 | static_cast<std::uint32_t>(b);
-  };
   for (size_t f = kept.size(); f < tris.size(); ++f)
   {
     for (int k = 0; k < 3; ++k)
     {
-      if (!fresh.insert(directed(tris[f][k], tris[f][(k + 1) % 3])).second)
+      if (!fresh.insert(EdgeKey(tris[f][k], tris[f][(k + 1) % 3])).second)
       {
         return false;
       }
@@ -423,7 +418,7 @@ bool Replacement::Apply(const Blocks& blocks, const std::vector<int>& label, int
   {
     for (int k = 0; k < 3; ++k)
     {
-      if (fresh.count(directed(tris[f][k], tris[f][(k + 1) % 3])))
+      if (fresh.count(EdgeKey(tris[f][k], tris[f][(k + 1) % 3])))
       {
         return false;
       }
