@@ -985,6 +985,14 @@ class ParameterTest(Case):
                     out = run(tracker)
                     s = summary(out, msg, mesh)
                     results['%s=%g/%d' % (name, value, method)] = round(mean_dx(out), 4)
+            for value in (1, 100):  # band flow's Gauss-Newton iterations, at both ends
+                tracker, msg = new_tracker(ball_source(), mesh, VelocityMethod=4,
+                                           BandFlowIterations=value)
+                out = run(tracker)
+                s = summary(out, msg, mesh)
+                results['BandFlowIterations=%d/4' % value] = round(mean_dx(out), 4)
+                want = expected_dx(4)
+                assert abs(mean_dx(out) - want) < 0.1 * want, (value, mean_dx(out), want)
             return dict(s, mean_dx=results)
         self.run_case(case)
 
