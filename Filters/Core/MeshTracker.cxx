@@ -67,15 +67,28 @@ bool OntoSurface(const GridField& f, double iso, Vec3& x, int iterations, const 
   return true;
 }
 
+// The highest derivative a method's rows read: third derivatives for the curvature rows
+// (curvature invariance, rigid completion), the Hessian otherwise (UsableSample reads it; the
+// total-velocity rows too). The lower derivatives do not depend on the order evaluated.
+int SampleOrder(VelocityMethod method)
+{
+  return method == VelocityMethod::CurvatureInvariance || method == VelocityMethod::RigidCompletion
+    ? 3
+    : 2;
+}
+
 // The field's sample at x between two frames: the jet interpolated at a in [0,1], time
-// derivatives from the frame difference. False when x is outside the grid.
-bool Sample(
-  const GridField& f0, const GridField& f1, double dt, double a, const Vec3& x, FieldSample& s)
+// derivatives from the frame difference, up to maxOrder (2 or 3; third derivatives 0 below 3).
+// False when x is outside the grid.
+bool Sample(const GridField& f0, const GridField& f1, double dt, double a, int maxOrder,
+  const Vec3& x, FieldSample& s)
 {
   // The third derivatives are interpolated, the lower ones also differenced: a frame whose
   // weight is zero needs no third derivatives (they would enter only multiplied by 0).
   Jet j0, j1;
-  if (!GridField::EvaluatePair(f0, f1, x, a == 1.0 ? 2 : 3, a == 0.0 ? 2 : 3, j0, j1))
+  const int order0 = a == 1.0 ? 2 : maxOrder;
+  const int order1 = a == 0.0 ? 2 : maxOrder;
+  if (!GridField::EvaluatePair(f0, f1, x, order0, order1, j0, j1))
   {
     return false;
   }
@@ -306,6 +319,7 @@ void MeshTracker::Jets(const GridField& f0, const GridField& f1, double dt, doub
 {
   samples.resize(P.size());
   sampled.assign(P.size(), 0);
+  const int order = SampleOrder(this->Opt.velocity.method);
   parallelFor(P.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i)
     {
@@ -313,7 +327,7 @@ void MeshTracker::Jets(const GridField& f0, const GridField& f1, double dt, doub
       {
         continue;
       }
-      if (!Sample(f0, f1, dt, a, P[i], samples[i]))
+      if (!Sample(f0, f1, dt, a, order, P[i], samples[i]))
       {
         // Inside the grid only a window that does not reach P[i] fails (a distributed run).
         this->Stat[i] = P[i].allFinite() && !f0.Contains(P[i]) ? VertexStatus::OutsideGrid
