@@ -7,16 +7,6 @@
 
 namespace surftrack
 {
-namespace
-{
-Mat3 Cross(const Vec3& y)
-{
-  Mat3 m;
-  m << 0, -y[2], y[1], y[2], 0, -y[0], -y[1], y[0], 0;
-  return m;
-}
-}
-
 RowBlock CompletionRows(const FieldSample& s, const VelocityOptions& options, double lengthScale)
 {
   RowBlock rows;
@@ -157,7 +147,6 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
   const Neighbourhoods& nb, double rigidDamping, std::vector<Vec3>& fitted,
   std::vector<double>& trust, const ParallelFor& parallelFor, const Distribution& distribution)
 {
-  using Mat6 = Eigen::Matrix<double, 6, 6>;
   using Vec6 = Eigen::Matrix<double, 6, 1>;
   fitted.assign(X.size(), Vec3::Zero());
   trust.assign(X.size(), 1.0);
@@ -205,8 +194,17 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
           continue;
         }
         const double invRho = std::sqrt(sumW / sumWD2);
-        Mat6 N = Mat6::Zero();
-        Vec6 r = Vec6::Zero();
+        // The normal equations N theta = r, N = [Nww Nwc; Nwc' Ncc], summed over the samples:
+        //   Nww += w (-Y)' Q (-Y) = -w Y Q Y,  Nwc += w (-Y)' Q = w Y Q,  Ncc += w Q,
+        //   r   += w [(-Y)' q; q] = w [Y q; q],  Y = [y]x.
+        // Written out for the cross-product matrix (its zero entries dropped: a sum with an
+        // exact zero term is the sum of the others, so these are bitwise the products with Y
+        // in full), and of the symmetric Nww and Ncc only the lower triangles, the only part
+        // the eigen solvers below read (S's lower triangle depends only on Nww's).
+        double nww[3][3] = {}; // lower triangle, [row][col] with col <= row
+        double ncc[3][3] = {}; // lower triangle
+        double nwc[3][3] = {};
+        double rw[3] = {}, rc[3] = {};
         for (int e = nb.offsets[i]; e < nb.offsets[i + 1]; ++e)
         {
           const int j = nb.samples[e];
@@ -215,21 +213,67 @@ void FitRigidVelocities(const std::vector<Vec3>& X, const std::vector<RowBlock>&
             continue;
           }
           const double w = nb.weights[e];
-          const Mat3 Y = Cross((X[j] - X[i]) * invRho);
-          const Mat3 QY = Q[j] * Y;
-          N.block<3, 3>(0, 0) -= w * (Y * QY);   // (-Y)' Q (-Y) = -Y Q Y
-          N.block<3, 3>(0, 3) += w * (Y * Q[j]); // (-Y)' Q = Y Q
-          N.block<3, 3>(3, 3) += w * Q[j];
-          r.head<3>() += w * (Y * q[j]); // (-Y)' q
-          r.tail<3>() += w * q[j];
+          const Vec3 y = (X[j] - X[i]) * invRho;
+          const Mat3& Qj = Q[j];
+          // M = Q Y, column by column: Y's columns are (0, y2, -y1), (-y2, 0, y0), (y1, -y0, 0).
+          double M[3][3];
+          for (int a = 0; a < 3; ++a)
+          {
+            M[a][0] = Qj(a, 1) * y[2] + Qj(a, 2) * -y[1];
+            M[a][1] = Qj(a, 0) * -y[2] + Qj(a, 2) * y[0];
+            M[a][2] = Qj(a, 0) * y[1] + Qj(a, 1) * -y[0];
+          }
+          // (w Y) B for a 3 x 3 B, row by row: w Y's rows are w (0, -y2, y1), w (y2, 0, -y0),
+          // w (-y1, y0, 0).
+          const double u0 = w * y[0], u1 = w * y[1], u2 = w * y[2];
+          for (int c = 0; c < 3; ++c)
+          {
+            // Nww -= (w Y) M: lower triangle.
+            nww[c][c] -= c == 0
+              ? -u2 * M[1][0] + u1 * M[2][0]
+              : (c == 1 ? u2 * M[0][1] + -u0 * M[2][1] : -u1 * M[0][2] + u0 * M[1][2]);
+            for (int a = c + 1; a < 3; ++a)
+            {
+              nww[a][c] -= a == 1 ? u2 * M[0][c] + -u0 * M[2][c] : -u1 * M[0][c] + u0 * M[1][c];
+            }
+            // Nwc += (w Y) Q.
+            nwc[0][c] += -u2 * Qj(1, c) + u1 * Qj(2, c);
+            nwc[1][c] += u2 * Qj(0, c) + -u0 * Qj(2, c);
+            nwc[2][c] += -u1 * Qj(0, c) + u0 * Qj(1, c);
+            for (int a = c; a < 3; ++a)
+            {
+              ncc[a][c] += w * Qj(a, c);
+            }
+          }
+          const Vec3& qj = q[j];
+          rw[0] += -u2 * qj[1] + u1 * qj[2];
+          rw[1] += u2 * qj[0] + -u0 * qj[2];
+          rw[2] += -u1 * qj[0] + u0 * qj[1];
+          for (int a = 0; a < 3; ++a)
+          {
+            rc[a] += w * qj[a];
+          }
         }
         // Eliminate the translation c: what remains, S w' = s (S the Schur complement), is the
         // rotation information that no translation explains. Filter it with factors
         // e^2 / (e^2 + mu^2), mu = rigidDamping * (largest eigenvalue of the translation block):
         // an invisible spin (e ~ 0) falls back to none, a visible one is kept almost unbiased.
-        const Mat3 Nww = N.block<3, 3>(0, 0);
-        const Mat3 Nwc = N.block<3, 3>(0, 3);
-        const Mat3 Ncc = N.block<3, 3>(3, 3);
+        Mat3 Nww = Mat3::Zero(), Nwc, Ncc = Mat3::Zero();
+        Vec6 r;
+        for (int a = 0; a < 3; ++a)
+        {
+          for (int c = 0; c <= a; ++c)
+          {
+            Nww(a, c) = nww[a][c];
+            Ncc(a, c) = ncc[a][c];
+          }
+          for (int c = 0; c < 3; ++c)
+          {
+            Nwc(a, c) = nwc[a][c];
+          }
+          r[a] = rw[a];
+          r[3 + a] = rc[a];
+        }
         const Eigen::SelfAdjointEigenSolver<Mat3> ecc(Ncc);
         const double top = ecc.eigenvalues().maxCoeff();
         if (!(top > 0.0) || !std::isfinite(top))
