@@ -1,30 +1,47 @@
 #include "GridField.h"
 
-#include <Eigen/LU>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <type_traits>
 
+// The evaluation kernels are compiled twice on x86-64 Linux with GCC, for AVX2 and for the
+// baseline instruction set, and the first call picks the one the processor runs (GCC's function
+// multi-versioning: target_clones on the two entry points below, into which every kernel is
+// inlined). AVX2 without FMA: the same operations in the same order, only wider, so the two give
+// bitwise the same results (TestCoreDerivatives compares them). SURFTRACK_NO_TARGET_CLONES
+// builds the baseline alone.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) &&       \
+  !defined(SURFTRACK_NO_TARGET_CLONES)
+#define SURFTRACK_KERNEL inline __attribute__((always_inline))
+#define SURFTRACK_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SURFTRACK_KERNEL inline
+#define SURFTRACK_CLONES
+#endif
+
 namespace surftrack
 {
 namespace
 {
-// Power-basis coefficients of the Lagrange basis on nodes 0..5: L_m(u) = sum_p C(p, m) u^p.
-// C is the inverse of the Vandermonde matrix V(m, p) = m^p.
-Eigen::Matrix<double, StencilSize, StencilSize> LagrangeCoefficients()
-{
-  Eigen::Matrix<double, StencilSize, StencilSize> v;
-  for (int m = 0; m < StencilSize; ++m)
-  {
-    for (int p = 0; p < StencilSize; ++p)
-    {
-      v(m, p) = std::pow(static_cast<double>(m), p);
-    }
-  }
-  return v.inverse();
-}
+// Power-basis coefficients of the Lagrange basis on nodes 0..5: L_m(u) = sum_p C[p][m] u^p, with
+// L_m(u) = prod_{k != m} (u - k) / (m - k). These are the doubles of the inverse Vandermonde
+// matrix V(m, p) = m^p as Eigen 3.4's LU computes it in the SSE2 build every result of this
+// project so far was made with (at most 77 ulp from the exact rationals -137/60, 5, -5, 10/3,
+// ...), written out so that they do not depend on the instruction set: with AVX the LU's blocked
+// products round differently, and every stencil with them.
+constexpr double LagrangePower[StencilSize][StencilSize] = { { 0x1p+0, 0x0p+0, 0x0p+0, 0x0p+0,
+                                                               0x0p+0, 0x0p+0 },
+  { -0x1.2444444444445p+1, 0x1.4000000000014p+2, -0x1.400000000000dp+2, 0x1.aaaaaaaaaaacdp+1,
+    -0x1.3ffffffffffe7p+0, 0x1.999999999994dp-3 },
+  { 0x1.e000000000002p+0, -0x1.9aaaaaaaaaaadp+2, 0x1.1d55555555558p+3, -0x1.a000000000005p+2,
+    0x1.455555555555p+1, -0x1.aaaaaaaaaaaaap-2 },
+  { -0x1.6aaaaaaaaaaaep-1, 0x1.7aaaaaaaaaaaap+1, -0x1.3aaaaaaaaaaabp+2, 0x1.0555555555556p+2,
+    -0x1.b555555555554p+0, 0x1.2aaaaaaaaaaaep-2 },
+  { 0x1.0000000000003p-3, -0x1.2aaaaaaaaaaaap-1, 0x1.1555555555555p+0, -0x1p+0,
+    0x1.d555555555555p-2, -0x1.555555555555ap-4 },
+  { -0x1.1111111111115p-7, 0x1.5555555555555p-5, -0x1.5555555555555p-4, 0x1.5555555555555p-4,
+    -0x1.5555555555555p-5, 0x1.1111111111115p-7 } };
 
 // The derivative coefficients of the Lagrange basis: D[d][p][m] = C(p + d, m) (p + d)!/p!, so
 // that d^d/du^d L_m(u) = sum_p D[d][p][m] u^p (p < StencilSize - d). Computed once.
@@ -32,7 +49,6 @@ using DerivativeTable = std::array<std::array<std::array<double, StencilSize>, S
 const DerivativeTable& DerivativeCoefficients()
 {
   static const DerivativeTable table = []() {
-    const Eigen::Matrix<double, StencilSize, StencilSize> c = LagrangeCoefficients();
     DerivativeTable t{};
     for (int d = 0; d < 4; ++d)
     {
@@ -45,7 +61,7 @@ const DerivativeTable& DerivativeCoefficients()
         }
         for (int m = 0; m < StencilSize; ++m)
         {
-          t[d][p - d][m] = falling * c(p, m);
+          t[d][p - d][m] = falling * LagrangePower[p][m];
         }
       }
     }
@@ -54,29 +70,11 @@ const DerivativeTable& DerivativeCoefficients()
   return table;
 }
 
-// Calls f(std::integral_constant<int, N>{}) with N = order clamped to 0..3: a run-time
-// derivative order turned into the compile-time one the stencil code is instantiated for.
-template <typename F>
-decltype(auto) WithOrder(int order, F&& f)
-{
-  switch (std::clamp(order, 0, 3))
-  {
-    case 0:
-      return f(std::integral_constant<int, 0>{});
-    case 1:
-      return f(std::integral_constant<int, 1>{});
-    case 2:
-      return f(std::integral_constant<int, 2>{});
-    default:
-      return f(std::integral_constant<int, 3>{});
-  }
-}
-
 // The 1-D Lagrange weights on the nodes 0..5 at local coordinate u (in node units), orders
 // 0..MaxOrder: w[d][m] = d^d/du^d of the m-th basis polynomial at u (a compile-time order, so
 // that the loops unroll).
 template <int MaxOrder>
-void WeightsUpTo(double u, std::array<std::array<double, StencilSize>, 4>& w)
+SURFTRACK_KERNEL void WeightsUpTo(double u, std::array<std::array<double, StencilSize>, 4>& w)
 {
   const DerivativeTable& dc = DerivativeCoefficients();
   double up[StencilSize];
@@ -112,7 +110,8 @@ struct AxisStencil
 };
 
 template <int MaxOrder>
-bool MakeAxisStencil(double x, double origin, double spacing, int n, AxisStencil& s)
+SURFTRACK_KERNEL bool MakeAxisStencil(
+  double x, double origin, double spacing, int n, AxisStencil& s)
 {
   const double u = (x - origin) / spacing;
   const double slack = 1e-9 * n;
@@ -142,36 +141,93 @@ struct PointStencil
 };
 
 template <int MaxOrder>
-bool MakePointStencil(const Vec3& x, const std::array<int, 3>& dims, const Vec3& origin,
-  const Vec3& spacing, PointStencil& s)
+SURFTRACK_KERNEL bool MakePointStencil(const Vec3& x, const std::array<int, 3>& dims,
+  const Vec3& origin, const Vec3& spacing, PointStencil& s)
 {
   return MakeAxisStencil<MaxOrder>(x[0], origin[0], spacing[0], dims[0], s.x) &&
     MakeAxisStencil<MaxOrder>(x[1], origin[1], spacing[1], dims[1], s.y) &&
     MakeAxisStencil<MaxOrder>(x[2], origin[2], spacing[2], dims[2], s.z);
 }
 
+// Lanes doubles side by side, with lane-wise arithmetic (scalars broadcast): GCC's vector
+// extension where there is one (one register where the instruction set has it, else several),
+// otherwise a plain array with the same operations lane by lane.
+#if defined(__GNUC__)
+template <int Lanes>
+struct LaneVector;
+template <>
+struct LaneVector<2>
+{
+  typedef double type __attribute__((vector_size(2 * sizeof(double))));
+};
+template <>
+struct LaneVector<4>
+{
+  typedef double type __attribute__((vector_size(4 * sizeof(double))));
+};
+#else
+template <int Lanes>
+struct LaneVector
+{
+  struct type
+  {
+    double v[Lanes] = {};
+    double& operator[](int l) { return this->v[l]; }
+    double operator[](int l) const { return this->v[l]; }
+    friend type operator+(const type& a, const type& b)
+    {
+      type r;
+      for (int l = 0; l < Lanes; ++l)
+      {
+        r.v[l] = a.v[l] + b.v[l];
+      }
+      return r;
+    }
+    friend type operator*(const type& a, double w)
+    {
+      type r;
+      for (int l = 0; l < Lanes; ++l)
+      {
+        r.v[l] = a.v[l] * w;
+      }
+      return r;
+    }
+    friend type operator*(double w, const type& a)
+    {
+      type r;
+      for (int l = 0; l < Lanes; ++l)
+      {
+        r.v[l] = w * a.v[l];
+      }
+      return r;
+    }
+  };
+};
+#endif
+
 // Contract the 6^3 samples around the stencil axis by axis: a[dz][dy][dx] accumulates
 // d^(dx+dy+dz) f / dx^dx dy^dy dz^dz, only for dx + dy + dz <= MaxOrder. Then fill the jet.
-// The x-derivative orders dx run side by side in the lanes of one Eigen vector (SIMD packets):
-// each lane is the scalar sum, term by term in the same order from 0.0, so the results are
-// bitwise those of one scalar loop per order. Lanes past MaxOrder (padding to whole packets)
+// The x-derivative orders dx run side by side in the lanes of a LaneVector (nothing left out of
+// line in a clone, as Eigen's small vectors can be): each lane is the scalar sum, term by term in
+// the same order from 0.0, so the results are bitwise those of one scalar loop per order, for
+// any vector width. Lanes past MaxOrder (padding to an even count)
 // and entries with dx + dy + dz > MaxOrder are computed but never read.
 template <int MaxOrder>
-void Contract(const double* data, const std::array<int, 3>& dims, const PointStencil& s, Jet& jet)
+SURFTRACK_KERNEL void Contract(
+  const double* data, const std::array<int, 3>& dims, const PointStencil& s, Jet& jet)
 {
   constexpr int Lanes = (MaxOrder + 2) / 2 * 2;
-  using Vec = Eigen::Matrix<double, Lanes, 1>;
+  using Vec = typename LaneVector<Lanes>::type;
   const size_t nx = dims[0];
   const size_t nxy = nx * dims[1];
   const auto& sy = s.y;
   const auto& sz = s.z;
-  Vec wx[StencilSize]; // wx[m][dx] = x weight of order dx at node m
+  Vec wx[StencilSize]; // wx[m][dx] = x weight of order dx at node m (0 past MaxOrder)
   for (int m = 0; m < StencilSize; ++m)
   {
-    wx[m].setZero();
-    for (int dx = 0; dx <= MaxOrder; ++dx)
+    for (int dx = 0; dx < Lanes; ++dx)
     {
-      wx[m][dx] = s.x.w[dx][m];
+      wx[m][dx] = dx <= MaxOrder ? s.x.w[dx][m] : 0.0;
     }
   }
   Vec acc[MaxOrder + 1][MaxOrder + 1]; // [dz][dy], lanes dx
@@ -179,7 +235,7 @@ void Contract(const double* data, const std::array<int, 3>& dims, const PointSte
   {
     for (Vec& v : byZ)
     {
-      v.setZero();
+      v = Vec{};
     }
   }
   for (int kk = 0; kk < StencilSize; ++kk)
@@ -187,19 +243,19 @@ void Contract(const double* data, const std::array<int, 3>& dims, const PointSte
     Vec byY[MaxOrder + 1]; // [dy], lanes dx
     for (Vec& v : byY)
     {
-      v.setZero();
+      v = Vec{};
     }
     for (int jj = 0; jj < StencilSize; ++jj)
     {
       const double* row = data + (sz.base + kk) * nxy + (sy.base + jj) * nx + s.x.base;
-      Vec byX = Vec::Zero();
+      Vec byX = Vec{};
       for (int m = 0; m < StencilSize; ++m)
       {
-        byX += wx[m] * row[m];
+        byX = byX + wx[m] * row[m];
       }
       for (int dy = 0; dy <= MaxOrder; ++dy)
       {
-        byY[dy] += sy.w[dy][jj] * byX;
+        byY[dy] = byY[dy] + sy.w[dy][jj] * byX;
       }
     }
     for (int dz = 0; dz <= MaxOrder; ++dz)
@@ -207,7 +263,7 @@ void Contract(const double* data, const std::array<int, 3>& dims, const PointSte
       const double wz = sz.w[dz][kk];
       for (int dy = 0; dy + dz <= MaxOrder; ++dy)
       {
-        acc[dz][dy] += wz * byY[dy];
+        acc[dz][dy] = acc[dz][dy] + wz * byY[dy];
       }
     }
   }
@@ -233,7 +289,7 @@ void Contract(const double* data, const std::array<int, 3>& dims, const PointSte
 }
 
 // The stencil's first points relative to the field's window (false: not in it).
-bool Localize(const GridField& field, PointStencil& s)
+SURFTRACK_KERNEL bool Localize(const GridField& field, PointStencil& s)
 {
   if (!field.Holds({ s.x.base, s.y.base, s.z.base }))
   {
@@ -247,7 +303,7 @@ bool Localize(const GridField& field, PointStencil& s)
 }
 
 template <int MaxOrder>
-bool EvaluateOrder(const GridField& field, const Vec3& x, Jet& jet)
+SURFTRACK_KERNEL bool EvaluateOrder(const GridField& field, const Vec3& x, Jet& jet)
 {
   PointStencil s;
   if (!MakePointStencil<MaxOrder>(x, field.Dimensions(), field.Origin(), field.Spacing(), s) ||
@@ -259,16 +315,26 @@ bool EvaluateOrder(const GridField& field, const Vec3& x, Jet& jet)
   return true;
 }
 
-void ContractUpTo(
+SURFTRACK_KERNEL void ContractUpTo(
   int order, const double* data, const std::array<int, 3>& dims, const PointStencil& s, Jet& jet)
 {
-  WithOrder(order, [&](auto o) { Contract<decltype(o)::value>(data, dims, s, jet); });
+  switch (order)
+  {
+    case 0:
+      return Contract<0>(data, dims, s, jet);
+    case 1:
+      return Contract<1>(data, dims, s, jet);
+    case 2:
+      return Contract<2>(data, dims, s, jet);
+    default:
+      return Contract<3>(data, dims, s, jet);
+  }
 }
 
 // Weights up to MaxOrder (the larger of the two orders: the weights of each lower order are the
 // same as if computed alone), each field contracted to its own order.
 template <int MaxOrder>
-bool EvaluatePairOrder(
+SURFTRACK_KERNEL bool EvaluatePairOrder(
   const GridField& f0, const GridField& f1, const Vec3& x, int order0, int order1, Jet& j0, Jet& j1)
 {
   PointStencil s;
@@ -373,18 +439,28 @@ bool GridField::SameGeometry(const GridField& other) const
     (this->Spc - other.Spc).cwiseAbs().maxCoeff() <= tol;
 }
 
-bool GridField::Evaluate(const Vec3& x, int maxOrder, Jet& jet) const
+// The order a switch, not a generic lambda, so that the kernels are inlined into each clone.
+SURFTRACK_CLONES bool GridField::Evaluate(const Vec3& x, int maxOrder, Jet& jet) const
 {
   if (this->Data.empty())
   {
     return false;
   }
-  return WithOrder(
-    maxOrder, [&](auto o) { return EvaluateOrder<decltype(o)::value>(*this, x, jet); });
+  switch (std::clamp(maxOrder, 0, 3))
+  {
+    case 0:
+      return EvaluateOrder<0>(*this, x, jet);
+    case 1:
+      return EvaluateOrder<1>(*this, x, jet);
+    case 2:
+      return EvaluateOrder<2>(*this, x, jet);
+    default:
+      return EvaluateOrder<3>(*this, x, jet);
+  }
 }
 
-bool GridField::EvaluatePair(const GridField& f0, const GridField& f1, const Vec3& x, int maxOrder0,
-  int maxOrder1, Jet& j0, Jet& j1)
+SURFTRACK_CLONES bool GridField::EvaluatePair(const GridField& f0, const GridField& f1,
+  const Vec3& x, int maxOrder0, int maxOrder1, Jet& j0, Jet& j1)
 {
   if (f0.Data.empty() || f1.Data.empty())
   {
@@ -398,8 +474,16 @@ bool GridField::EvaluatePair(const GridField& f0, const GridField& f1, const Vec
   {
     return f0.Evaluate(x, maxOrder0, j0) && f1.Evaluate(x, maxOrder1, j1);
   }
-  return WithOrder(std::max(maxOrder0, maxOrder1), [&](auto o) {
-    return EvaluatePairOrder<decltype(o)::value>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
-  });
+  switch (std::max(maxOrder0, maxOrder1))
+  {
+    case 0:
+      return EvaluatePairOrder<0>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
+    case 1:
+      return EvaluatePairOrder<1>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
+    case 2:
+      return EvaluatePairOrder<2>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
+    default:
+      return EvaluatePairOrder<3>(f0, f1, x, maxOrder0, maxOrder1, j0, j1);
+  }
 }
 }

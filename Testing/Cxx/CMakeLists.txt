@@ -5,6 +5,11 @@ foreach (name IN ITEMS TestCoreDerivatives TestCoreCurvature TestCoreVelocity Te
   target_link_libraries(${name} PRIVATE SurfaceTrackingCore)
   add_test(NAME Core.${name} COMMAND ${name})
 endforeach ()
+# The dispatched field evaluation against GridField.cxx built again for the baseline alone.
+add_executable(TestCoreDispatch TestCoreDispatch.cxx GridFieldBaseline.cxx)
+target_include_directories(TestCoreDispatch PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
+target_link_libraries(TestCoreDispatch PRIVATE SurfaceTrackingCore)
+add_test(NAME Core.TestCoreDispatch COMMAND TestCoreDispatch)
 
 # The distributed core against the serial one, processes simulated by threads.
 find_package(Threads REQUIRED)
