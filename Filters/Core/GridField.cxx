@@ -15,6 +15,7 @@
   !defined(SURFTRACK_NO_TARGET_CLONES)
 #define SURFTRACK_KERNEL inline __attribute__((always_inline))
 #define SURFTRACK_CLONES __attribute__((target_clones("avx2", "default")))
+#define SURFTRACK_VECTOR_EXTENSION 1
 #else
 #define SURFTRACK_KERNEL inline
 #define SURFTRACK_CLONES
@@ -149,69 +150,39 @@ SURFTRACK_KERNEL bool MakePointStencil(const Vec3& x, const std::array<int, 3>& 
     MakeAxisStencil<MaxOrder>(x[2], origin[2], spacing[2], dims[2], s.z);
 }
 
-// Lanes doubles side by side, with lane-wise arithmetic (scalars broadcast): GCC's vector
-// extension where there is one (one register where the instruction set has it, else several),
-// otherwise a plain array with the same operations lane by lane.
-#if defined(__GNUC__)
+// Lanes doubles side by side, with lane-wise arithmetic (scalars broadcast). With the clones,
+// GCC's vector extension: Eigen's small vectors can be left out of line in a clone, which makes
+// it slower than the baseline. Otherwise Eigen's, as ever.
+#if defined(SURFTRACK_VECTOR_EXTENSION)
 template <int Lanes>
 struct LaneVector;
 template <>
 struct LaneVector<2>
 {
   typedef double type __attribute__((vector_size(2 * sizeof(double))));
+  static void SetZero(type& v) { v = type{}; }
 };
 template <>
 struct LaneVector<4>
 {
   typedef double type __attribute__((vector_size(4 * sizeof(double))));
+  static void SetZero(type& v) { v = type{}; }
 };
 #else
 template <int Lanes>
 struct LaneVector
 {
-  struct type
-  {
-    double v[Lanes] = {};
-    double& operator[](int l) { return this->v[l]; }
-    double operator[](int l) const { return this->v[l]; }
-    friend type operator+(const type& a, const type& b)
-    {
-      type r;
-      for (int l = 0; l < Lanes; ++l)
-      {
-        r.v[l] = a.v[l] + b.v[l];
-      }
-      return r;
-    }
-    friend type operator*(const type& a, double w)
-    {
-      type r;
-      for (int l = 0; l < Lanes; ++l)
-      {
-        r.v[l] = a.v[l] * w;
-      }
-      return r;
-    }
-    friend type operator*(double w, const type& a)
-    {
-      type r;
-      for (int l = 0; l < Lanes; ++l)
-      {
-        r.v[l] = w * a.v[l];
-      }
-      return r;
-    }
-  };
+  using type = Eigen::Matrix<double, Lanes, 1>;
+  static void SetZero(type& v) { v.setZero(); }
 };
 #endif
 
 // Contract the 6^3 samples around the stencil axis by axis: a[dz][dy][dx] accumulates
 // d^(dx+dy+dz) f / dx^dx dy^dy dz^dz, only for dx + dy + dz <= MaxOrder. Then fill the jet.
-// The x-derivative orders dx run side by side in the lanes of a LaneVector (nothing left out of
-// line in a clone, as Eigen's small vectors can be): each lane is the scalar sum, term by term in
-// the same order from 0.0, so the results are bitwise those of one scalar loop per order, for
-// any vector width. Lanes past MaxOrder (padding to an even count)
-// and entries with dx + dy + dz > MaxOrder are computed but never read.
+// The x-derivative orders dx run side by side in the lanes of a LaneVector: each lane is the scalar
+// sum, term by term in the same order from 0.0, so the results are bitwise those of one scalar loop
+// per order, for any vector width. Lanes past MaxOrder (padding to an even count) and entries with
+// dx + dy + dz > MaxOrder are computed but never read.
 template <int MaxOrder>
 SURFTRACK_KERNEL void Contract(
   const double* data, const std::array<int, 3>& dims, const PointStencil& s, Jet& jet)
@@ -225,9 +196,10 @@ SURFTRACK_KERNEL void Contract(
   Vec wx[StencilSize]; // wx[m][dx] = x weight of order dx at node m (0 past MaxOrder)
   for (int m = 0; m < StencilSize; ++m)
   {
-    for (int dx = 0; dx < Lanes; ++dx)
+    LaneVector<Lanes>::SetZero(wx[m]);
+    for (int dx = 0; dx <= MaxOrder; ++dx)
     {
-      wx[m][dx] = dx <= MaxOrder ? s.x.w[dx][m] : 0.0;
+      wx[m][dx] = s.x.w[dx][m];
     }
   }
   Vec acc[MaxOrder + 1][MaxOrder + 1]; // [dz][dy], lanes dx
@@ -235,7 +207,7 @@ SURFTRACK_KERNEL void Contract(
   {
     for (Vec& v : byZ)
     {
-      v = Vec{};
+      LaneVector<Lanes>::SetZero(v);
     }
   }
   for (int kk = 0; kk < StencilSize; ++kk)
@@ -243,12 +215,13 @@ SURFTRACK_KERNEL void Contract(
     Vec byY[MaxOrder + 1]; // [dy], lanes dx
     for (Vec& v : byY)
     {
-      v = Vec{};
+      LaneVector<Lanes>::SetZero(v);
     }
     for (int jj = 0; jj < StencilSize; ++jj)
     {
       const double* row = data + (sz.base + kk) * nxy + (sy.base + jj) * nx + s.x.base;
-      Vec byX = Vec{};
+      Vec byX;
+      LaneVector<Lanes>::SetZero(byX);
       for (int m = 0; m < StencilSize; ++m)
       {
         byX = byX + wx[m] * row[m];
