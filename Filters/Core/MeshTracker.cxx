@@ -633,9 +633,10 @@ void MeshTracker::Step(const GridField& f0, const GridField& f1, double dt,
     this->ChangeTopology(f1, parallelFor, active);
   if (changed || (local && remeshing.enabled && this->OutOfBand(f1)))
   {
-    const int iterations = changed ? remeshing.initialIterations : remeshing.stepIterations;
-    changed =
-      this->Remesh(f1, iterations, Relaxation::Touched, std::move(active), parallelFor) || changed;
+    changed = changed
+      ? this->RemeshAfterChange(f1, remeshing.initialIterations, std::move(active), parallelFor)
+      : this->Remesh(
+          f1, remeshing.stepIterations, Relaxation::Touched, std::move(active), parallelFor);
   }
   if (changed)
   {

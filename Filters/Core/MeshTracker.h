@@ -83,6 +83,8 @@ struct MeshChanges
   std::array<long, 2> detections{ { 0, 0 } };
   /// Long edges left unsplit because the mesh reached its cap (RemeshOptions::maxVertices).
   long cappedSplits = 0;
+  /// Topology changes remeshed again with fewer iterations (RemeshAfterChange).
+  long remeshRetries = 0;
 };
 
 /// The limits of a step's projections onto the surface of f: `iterations`, steps of at most 4
@@ -223,6 +225,13 @@ private:
   /// what follows from it).
   bool Remesh(const GridField& field, int iterations, Relaxation relaxation,
     std::vector<char> active, const ParallelFor& parallelFor);
+  /// Remesh after a topology change (`iterations`, Relaxation::Touched from `active`). Where a
+  /// neck thinner than a cell was just made (two balls fused at the first frame their contour
+  /// joins), the remesher's relaxation can twist its few triangles across each other: when the
+  /// result has more self-intersecting pairs than the mesh the change made, that mesh is remeshed
+  /// again with eventRetryIterations instead. True as Remesh().
+  bool RemeshAfterChange(const GridField& field, int iterations, std::vector<char> active,
+    const ParallelFor& parallelFor);
   /// Replace the mesh where it disagrees with `field` (Topology.h); true when it did. The new
   /// vertices and the seams come back in `active`.
   bool ChangeTopology(

@@ -4,6 +4,8 @@
 // and the state handed out and taken back by distributed tracking.
 #include "MeshTracker.h"
 
+#include "MeshQuality.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -174,6 +176,42 @@ bool MeshTracker::Remesh(const GridField& field, int iterations, Relaxation rela
   this->Change.flips += counts.flips;
   this->Change.cappedSplits += counts.cappedSplits;
   return counts.splits + counts.collapses + counts.flips > 0;
+}
+
+bool MeshTracker::RemeshAfterChange(
+  const GridField& field, int iterations, std::vector<char> active, const ParallelFor& parallelFor)
+{
+  // The changed mesh, kept (a copy of the tracker's state as Remesh() packs it).
+  SurfaceMesh changed = this->Pack();
+  const SurfaceMesh kept = changed;
+  this->Unpack(std::move(changed));
+  const MeshChanges counts = this->Change;
+  const double cell = 2.0 * field.MeanSpacing();
+  const std::size_t before = SelfIntersections(this->X, this->Tris, cell).size();
+  // initialIterations, else eventRetryIterations, else as many without relaxation (splits,
+  // collapses and flips only: the relaxation is what twists a thin neck), else the changed mesh
+  // as it is (its slivers are remeshed in the steps that follow).
+  const int retry = std::clamp(this->Opt.remeshing.eventRetryIterations, 0, iterations);
+  const std::pair<int, Relaxation> attempts[] = { { iterations, Relaxation::Touched },
+    { retry, Relaxation::Touched }, { iterations, Relaxation::None } };
+  for (const auto& attempt : attempts)
+  {
+    if (&attempt != attempts)
+    {
+      this->Unpack(SurfaceMesh(kept));
+      this->Change = counts;
+      ++this->Change.remeshRetries;
+    }
+    this->Remesh(field, attempt.first, attempt.second, active, parallelFor);
+    if (SelfIntersections(this->X, this->Tris, cell, before + 1).size() <= before)
+    {
+      return true; // the topology changed
+    }
+  }
+  this->Unpack(SurfaceMesh(kept));
+  this->Change = counts;
+  ++this->Change.remeshRetries;
+  return true;
 }
 
 bool MeshTracker::ChangeTopology(

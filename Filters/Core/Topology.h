@@ -18,6 +18,10 @@
 //       vanishes;
 //     - a part of the field's surface no triangle covers: a grid cell the level set crosses
 //       (its corner values straddle iso) with no vertex within coverage cells of it;
+//     - (serial runs) where the field's surface joins two connected components of the mesh:
+//       its cells near the mesh, labelled from the vertices they hold and grown over the
+//       surface as marching cubes connects it, meet with two labels (a fuse through a bridge
+//       thinner than the coverage, which leaves no cell uncovered);
 //  2. the region: the marked blocks and their neighbours (26-connected), in connected groups;
 //  3. the field's contour on each group's box of the grid (the caller's RegionContour: VTK's
 //     vtkFlyingEdges3D in the adapter), kept where it lies half a cell inside the region, and
@@ -89,6 +93,12 @@ struct TopologyResult
   /// surface.
   long offSurface = 0, uncovered = 0;
   ///@}
+  /// Surface cells where the field's surface joins two connected components of the mesh
+  /// (pairs of face neighbours; a serial run's).
+  long joined = 0;
+  /// Mesh edges where one connected component of the mesh lies on two pieces of the field's
+  /// surface (a serial run's).
+  long parted = 0;
   /// Regions left as they are because they reach beyond options.allowed or hold a locked
   /// vertex (a distributed run's), and fallbacks not taken (options.fallback false).
   long skipped = 0;

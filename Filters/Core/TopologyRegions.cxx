@@ -9,6 +9,216 @@ namespace topology
 {
 using Triangle = std::array<int, 3>;
 
+namespace
+{
+// The connected components of the mesh (through its triangles): a label per vertex.
+std::vector<int> MeshComponents(const SurfaceMesh& m)
+{
+  std::vector<int> parent(m.points.size());
+  for (std::size_t i = 0; i < parent.size(); ++i)
+  {
+    parent[i] = static_cast<int>(i);
+  }
+  const auto find = [&parent](int i) {
+    while (parent[i] != i)
+    {
+      parent[i] = parent[parent[i]];
+      i = parent[i];
+    }
+    return i;
+  };
+  for (const Triangle& t : m.triangles)
+  {
+    for (int k = 1; k < 3; ++k)
+    {
+      const int a = find(t[0]), b = find(t[k]);
+      if (a != b)
+      {
+        parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  std::vector<int> component(parent.size());
+  for (std::size_t i = 0; i < parent.size(); ++i)
+  {
+    component[i] = find(static_cast<int>(i));
+  }
+  return component;
+}
+}
+
+void ComponentsDisagree(const SurfaceMesh& m, const GridField& field, const TopologyOptions& o,
+  const Blocks& blocks, const std::vector<char>& occupied, std::vector<char>& marked,
+  TopologyResult& found)
+{
+  const std::array<int, 3>& nc = blocks.Cells;
+  const std::array<int, 3>& d = field.Dimensions();
+  const std::vector<double>& v = field.Values();
+  const auto cell = [&](const std::array<int, 3>& c) {
+    return static_cast<std::size_t>(c[0]) +
+      static_cast<std::size_t>(nc[0]) * (c[1] + static_cast<std::size_t>(nc[1]) * c[2]);
+  };
+  const auto inside = [&](const std::array<int, 3>& q) {
+    return v[static_cast<std::size_t>(q[0]) +
+             static_cast<std::size_t>(d[0]) * (q[1] + static_cast<std::size_t>(d[1]) * q[2])] >=
+      o.iso;
+  };
+  // Whether the corners of cell c's face across `axis` (side 0: low, 1: high) straddle iso, and
+  // whether the cell's own corners do (a surface cell), the latter found once per cell.
+  const auto faceStraddles = [&](const std::array<int, 3>& c, int axis, int side) {
+    int in = 0;
+    for (int corner = 0; corner < 4; ++corner)
+    {
+      std::array<int, 3> q = c;
+      q[axis] += side;
+      q[(axis + 1) % 3] += corner & 1;
+      q[(axis + 2) % 3] += corner >> 1;
+      in += inside(q);
+    }
+    return in > 0 && in < 4;
+  };
+  std::vector<char> kind(occupied.size(), 0); // 0 not looked at, 1 surface cell, 2 not
+  const auto surfaceCell = [&](const std::array<int, 3>& c) {
+    char& k = kind[cell(c)];
+    if (k == 0)
+    {
+      int in = 0;
+      for (int corner = 0; corner < 8; ++corner)
+      {
+        in += inside({ { c[0] + (corner & 1), c[1] + ((corner >> 1) & 1), c[2] + (corner >> 2) } });
+      }
+      k = occupied[cell(c)] && in > 0 && in < 8 ? 1 : 2;
+    }
+    return k == 1;
+  };
+  // The neighbours of a surface cell on the field's surface as marching cubes connects it:
+  // the face neighbours (near the mesh) through a face whose corners straddle iso.
+  const auto forEachNeighbour = [&](const std::array<int, 3>& c, auto&& f) {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      for (int side = 0; side < 2; ++side)
+      {
+        std::array<int, 3> q = c;
+        q[axis] += side ? 1 : -1;
+        if (q[axis] >= 0 && q[axis] < nc[axis] && faceStraddles(c, axis, side) && surfaceCell(q))
+        {
+          f(q);
+        }
+      }
+    }
+  };
+  const auto markCell = [&](const std::array<int, 3>& c) {
+    marked[blocks.Index(c[0] / blocks.Size, c[1] / blocks.Size, c[2] / blocks.Size)] = 1;
+  };
+
+  // Merges: each surface cell holding a vertex starts with the vertex's mesh component, and the
+  // labels grow over the surface breadth first; where two meet, the field's surface joins two
+  // pieces of the mesh (two balls fused through a bridge thinner than the coverage, which
+  // leaves no cell uncovered).
+  const std::vector<int> component = MeshComponents(m);
+  std::vector<int> label(occupied.size(), -1);
+  std::vector<std::array<int, 3>> queue; // the surface cells reached, in order
+  std::vector<std::array<int, 3>> vertexCell(m.points.size(), { { -1, -1, -1 } });
+  for (std::size_t p = 0; p < m.points.size(); ++p)
+  {
+    std::array<int, 3> c;
+    if (blocks.Cell(m.points[p], c) && surfaceCell(c))
+    {
+      vertexCell[p] = c;
+      if (label[cell(c)] < 0)
+      {
+        label[cell(c)] = component[p];
+        queue.push_back(c);
+      }
+    }
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head)
+  {
+    const std::array<int, 3> c = queue[head];
+    const int own = label[cell(c)];
+    forEachNeighbour(c, [&](const std::array<int, 3>& q) {
+      int& other = label[cell(q)];
+      if (other < 0)
+      {
+        other = own;
+        queue.push_back(q);
+      }
+      else if (other != own)
+      {
+        ++found.joined;
+        markCell(c);
+        markCell(q);
+      }
+    });
+  }
+
+  // Splits: the reached cells in connected pieces of the field's surface (the same
+  // neighbours); a mesh component with vertices on two pieces is joined where the field is not:
+  // its edges between cells of two pieces, or to a cell on none, are marked.
+  std::vector<int> piece(occupied.size(), -1);
+  int pieces = 0;
+  std::vector<std::array<int, 3>> stack;
+  for (const std::array<int, 3>& seed : queue)
+  {
+    if (piece[cell(seed)] >= 0)
+    {
+      continue;
+    }
+    piece[cell(seed)] = pieces;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const std::array<int, 3> c = stack.back();
+      stack.pop_back();
+      forEachNeighbour(c, [&](const std::array<int, 3>& q) {
+        if (piece[cell(q)] < 0)
+        {
+          piece[cell(q)] = pieces;
+          stack.push_back(q);
+        }
+      });
+    }
+    ++pieces;
+  }
+  std::vector<int> vertexPiece(m.points.size(), -1);
+  std::vector<int> firstPiece(m.points.size(), -1); // by component (its smallest vertex)
+  std::vector<char> spans(m.points.size(), 0);      // by component: on two pieces or more
+  for (std::size_t p = 0; p < m.points.size(); ++p)
+  {
+    if (vertexCell[p][0] < 0)
+    {
+      continue;
+    }
+    vertexPiece[p] = piece[cell(vertexCell[p])];
+    int& first = firstPiece[component[p]];
+    first = first < 0 ? vertexPiece[p] : first;
+    spans[component[p]] = spans[component[p]] || first != vertexPiece[p];
+  }
+  for (const Triangle& t : m.triangles)
+  {
+    if (!spans[component[t[0]]])
+    {
+      continue;
+    }
+    for (int e = 0; e < 3; ++e)
+    {
+      const int a = t[e], b = t[(e + 1) % 3];
+      if (vertexPiece[a] != vertexPiece[b] || vertexPiece[a] < 0)
+      {
+        ++found.parted;
+        for (const int w : { a, b })
+        {
+          const long block = blocks.Block(m.points[w]);
+          if (block >= 0)
+          {
+            marked[block] = 1;
+          }
+        }
+      }
+    }
+  }
+}
+
 void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions& o,
   const Blocks& blocks, const ParallelFor& parallelFor, std::vector<char>& marked,
   TopologyResult& found)
@@ -119,6 +329,10 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
     // Only cells whose corners the window holds.
     scan[2 * a] = std::max(scan[2 * a], w[a]);
     scan[2 * a + 1] = std::min(scan[2 * a + 1], w[a] + d[a] - 1);
+  }
+  if (!part)
+  {
+    ComponentsDisagree(m, field, o, blocks, occupied, marked, found);
   }
   std::vector<char> uncovered(occupied.size(), 0);
   const int k0 = scan[4], kn = std::max(0, scan[5] - scan[4]);

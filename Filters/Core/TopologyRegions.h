@@ -103,6 +103,21 @@ void Detect(const SurfaceMesh& m, const GridField& field, const TopologyOptions&
   const Blocks& blocks, const ParallelFor& parallelFor, std::vector<char>& marked,
   TopologyResult& found);
 
+/// Part of Detect (a serial run's): marks the blocks where the connected components of the mesh
+/// and those of the field's surface disagree, from the occupied cells (those within coverage of
+/// a vertex). Their surface cells (corners straddling iso) reached from the cells holding a
+/// vertex, over the surface as marching cubes connects it (face neighbours through a face whose
+/// corners straddle iso):
+///  - merges: labelled with the mesh components of the vertices they start from, breadth first;
+///    where two labels meet, the field has one surface and the mesh two pieces (two balls fused
+///    through a bridge thinner than the coverage, which leaves no cell uncovered);
+///  - splits: in connected pieces; a mesh component with vertices on two pieces is joined where
+///    the field is not (a neck pinched off by less than a cell, whose triangles are not off the
+///    surface): its edges between two pieces, or to a cell on none, are marked.
+void ComponentsDisagree(const SurfaceMesh& m, const GridField& field, const TopologyOptions& o,
+  const Blocks& blocks, const std::vector<char>& occupied, std::vector<char>& marked,
+  TopologyResult& found);
+
 /// The blocks marked or next to a marked one (26 neighbours).
 std::vector<char> Dilate(const std::vector<char>& marked, const Blocks& b);
 

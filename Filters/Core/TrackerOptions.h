@@ -142,6 +142,9 @@ struct RemeshingOptions
   int initialIterations = 5;
   /// Remeshing iterations after a step (the mesh is nearly right already).
   int stepIterations = 1;
+  /// Remeshing iterations after a topology change, instead of initialIterations, when these
+  /// left more self-intersecting triangle pairs than the change made (MeshTracker.h).
+  int eventRetryIterations = 2;
   /// A triangle with an angle below this (degrees) is relaxed at each remeshing iteration, and
   /// while one remains, iterations continue up to maxIterations (Remesh.h: qualityAngle). Only
   /// squeezed triangles: one whose edges all lie in [4/5, 4/3] L has no angle below 33.6

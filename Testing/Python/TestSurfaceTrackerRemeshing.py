@@ -180,9 +180,7 @@ class Remeshing(unittest.TestCase):
         tr.SetTopologyChange(True)
         components = []
         for k, t in enumerate(scene.times()):
-            tr.UpdateTimeStep(t)
-            if k % 3 and k != len(scene.times()) - 1:
-                continue
+            tr.UpdateTimeStep(t)  # every frame: a fuse or a split one frame late is a failure
             out = tr.GetOutput()
             src.UpdateTimeStep(t)
             fresh = contour(src.GetOutputDataObject(0))
@@ -215,6 +213,13 @@ class Remeshing(unittest.TestCase):
         _, components = self.track_topology('pinch')
         self.assertEqual(components[0], 1)
         self.assertEqual(components[-1], 2, 'the neck pinches in two')
+
+    def test_fuse_and_pinch_on_a_finer_grid(self):
+        # On 48^3 the neck parts by less than a cell at first, and the mesh's triangles across
+        # it are not off the surface: the split is found by the components (Topology.h).
+        for name in ('merge', 'pinch'):
+            _, components = self.track_topology(name, grid=48)
+            self.assertEqual(components[-1], 2, name)
 
     def fluid_tracker(self, topology):
         """The tiny dam break (container bounds) with Remeshing on, labelled as in exp9."""
