@@ -18,10 +18,12 @@
 //       vanishes;
 //     - a part of the field's surface no triangle covers: a grid cell the level set crosses
 //       (its corner values straddle iso) with no vertex within coverage cells of it;
-//     - (serial runs) where the field's surface joins two connected components of the mesh:
-//       its cells near the mesh, labelled from the vertices they hold and grown over the
-//       surface as marching cubes connects it, meet with two labels (a fuse through a bridge
-//       thinner than the coverage, which leaves no cell uncovered);
+//     - (serial runs) where the connected components of the mesh and of the field's surface
+//       disagree: the surface cells near the mesh, reached from those holding a vertex over
+//       the surface as marching cubes connects it, meet with two mesh components' labels (a
+//       fuse through a bridge thinner than the coverage, which leaves no cell uncovered), or a
+//       mesh component lies on two of their connected pieces (a neck parted by less than a
+//       cell: its edges between the pieces are marked);
 //  2. the region: the marked blocks and their neighbours (26-connected), in connected groups;
 //  3. the field's contour on each group's box of the grid (the caller's RegionContour: VTK's
 //     vtkFlyingEdges3D in the adapter), kept where it lies half a cell inside the region, and
