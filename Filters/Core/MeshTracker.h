@@ -229,7 +229,8 @@ private:
   /// neck thinner than a cell was just made (two balls fused at the first frame their contour
   /// joins), the remesher's relaxation can twist its few triangles across each other: when the
   /// result has more self-intersecting pairs than the mesh the change made, that mesh is remeshed
-  /// again with eventRetryIterations instead. True as Remesh().
+  /// again with eventRetryIterations, then with `iterations` and no relaxation, else kept as the
+  /// change made it (counted in MeshChanges::remeshRetries). True: the topology changed.
   bool RemeshAfterChange(const GridField& field, int iterations, std::vector<char> active,
     const ParallelFor& parallelFor);
   /// Replace the mesh where it disagrees with `field` (Topology.h); true when it did. The new
