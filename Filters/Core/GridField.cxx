@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <type_traits>
 
 // The evaluation kernels are compiled twice on x86-64 Linux with GCC, for AVX2 and for the
 // baseline instruction set, and the first call picks the one the processor runs (GCC's function
 // multi-versioning: target_clones on the two entry points below, into which every kernel is
 // inlined). AVX2 without FMA: the same operations in the same order, only wider, so the two give
-// bitwise the same results (TestCoreDerivatives compares them). SURFTRACK_NO_TARGET_CLONES
+// bitwise the same results (TestCoreDispatch compares them). SURFTRACK_NO_TARGET_CLONES
 // builds the baseline alone.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) &&       \
   !defined(SURFTRACK_NO_TARGET_CLONES)
@@ -155,17 +154,9 @@ SURFTRACK_KERNEL bool MakePointStencil(const Vec3& x, const std::array<int, 3>& 
 // it slower than the baseline. Otherwise Eigen's, as ever.
 #if defined(SURFTRACK_VECTOR_EXTENSION)
 template <int Lanes>
-struct LaneVector;
-template <>
-struct LaneVector<2>
+struct LaneVector
 {
-  typedef double type __attribute__((vector_size(2 * sizeof(double))));
-  static void SetZero(type& v) { v = type{}; }
-};
-template <>
-struct LaneVector<4>
-{
-  typedef double type __attribute__((vector_size(4 * sizeof(double))));
+  typedef double type __attribute__((vector_size(Lanes * sizeof(double))));
   static void SetZero(type& v) { v = type{}; }
 };
 #else

@@ -114,7 +114,8 @@ MeshQuality MeasureQuality(
   return q;
 }
 
-int CountComponents(std::size_t pointCount, const std::vector<std::array<int, 3>>& triangles)
+std::vector<int> ComponentLabels(
+  std::size_t pointCount, const std::vector<std::array<int, 3>>& triangles)
 {
   std::vector<int> parent(pointCount);
   std::iota(parent.begin(), parent.end(), 0);
@@ -125,19 +126,35 @@ int CountComponents(std::size_t pointCount, const std::vector<std::array<int, 3>
     }
     return x;
   };
-  std::vector<char> used(pointCount, 0);
   for (const Triangle& t : triangles)
   {
     for (int k = 0; k < 3; ++k)
     {
-      used[t[k]] = 1;
       parent[find(t[k])] = find(t[(k + 1) % 3]);
+    }
+  }
+  for (std::size_t i = 0; i < pointCount; ++i)
+  {
+    parent[i] = find(static_cast<int>(i));
+  }
+  return parent;
+}
+
+int CountComponents(std::size_t pointCount, const std::vector<std::array<int, 3>>& triangles)
+{
+  const std::vector<int> label = ComponentLabels(pointCount, triangles);
+  std::vector<char> used(pointCount, 0);
+  for (const Triangle& t : triangles)
+  {
+    for (const int v : t)
+    {
+      used[v] = 1;
     }
   }
   int count = 0;
   for (std::size_t i = 0; i < pointCount; ++i)
   {
-    count += used[i] && find(static_cast<int>(i)) == static_cast<int>(i);
+    count += used[i] && label[i] == static_cast<int>(i);
   }
   return count;
 }

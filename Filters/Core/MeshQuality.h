@@ -23,6 +23,12 @@ struct MeshQuality
 MeshQuality MeasureQuality(
   const std::vector<Vec3>& points, const std::vector<std::array<int, 3>>& triangles);
 
+/// The connected component of each of pointCount points through the triangles' edges: a label
+/// in [0, pointCount) per point, the same for two points exactly when they are connected (a
+/// point of no triangle is alone).
+std::vector<int> ComponentLabels(
+  std::size_t pointCount, const std::vector<std::array<int, 3>>& triangles);
+
 /// Number of connected components of the triangles (vertices joined by edges; points used by no
 /// triangle are not counted).
 int CountComponents(std::size_t pointCount, const std::vector<std::array<int, 3>>& triangles);

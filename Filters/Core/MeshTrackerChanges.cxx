@@ -183,11 +183,23 @@ bool MeshTracker::RemeshAfterChange(
 {
   // The changed mesh, kept (a copy of the tracker's state as Remesh() packs it).
   SurfaceMesh changed = this->Pack();
-  const SurfaceMesh kept = changed;
+  SurfaceMesh kept = changed;
   this->Unpack(std::move(changed));
   const MeshChanges counts = this->Change;
   const double cell = 2.0 * field.MeanSpacing();
-  const std::size_t before = SelfIntersections(this->X, this->Tris, cell).size();
+  // The changed mesh's own pairs, counted only when a remeshed one has any (most events).
+  std::size_t before = static_cast<std::size_t>(-1);
+  const auto noWorse = [&]() {
+    if (SelfIntersections(this->X, this->Tris, cell, 1).empty())
+    {
+      return true;
+    }
+    if (before == static_cast<std::size_t>(-1))
+    {
+      before = SelfIntersections(kept.points, kept.triangles, cell).size();
+    }
+    return SelfIntersections(this->X, this->Tris, cell, before + 1).size() <= before;
+  };
   // initialIterations, else eventRetryIterations, else as many without relaxation (splits,
   // collapses and flips only: the relaxation is what twists a thin neck), else the changed mesh
   // as it is (its slivers are remeshed in the steps that follow).
@@ -203,12 +215,12 @@ bool MeshTracker::RemeshAfterChange(
       ++this->Change.remeshRetries;
     }
     this->Remesh(field, attempt.first, attempt.second, active, parallelFor);
-    if (SelfIntersections(this->X, this->Tris, cell, before + 1).size() <= before)
+    if (noWorse())
     {
       return true; // the topology changed
     }
   }
-  this->Unpack(SurfaceMesh(kept));
+  this->Unpack(std::move(kept));
   this->Change = counts;
   ++this->Change.remeshRetries;
   return true;

@@ -1,5 +1,7 @@
 #include "TopologyRegions.h"
 
+#include "MeshQuality.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,44 +10,6 @@ namespace surftrack
 namespace topology
 {
 using Triangle = std::array<int, 3>;
-
-namespace
-{
-// The connected components of the mesh (through its triangles): a label per vertex.
-std::vector<int> MeshComponents(const SurfaceMesh& m)
-{
-  std::vector<int> parent(m.points.size());
-  for (std::size_t i = 0; i < parent.size(); ++i)
-  {
-    parent[i] = static_cast<int>(i);
-  }
-  const auto find = [&parent](int i) {
-    while (parent[i] != i)
-    {
-      parent[i] = parent[parent[i]];
-      i = parent[i];
-    }
-    return i;
-  };
-  for (const Triangle& t : m.triangles)
-  {
-    for (int k = 1; k < 3; ++k)
-    {
-      const int a = find(t[0]), b = find(t[k]);
-      if (a != b)
-      {
-        parent[std::max(a, b)] = std::min(a, b);
-      }
-    }
-  }
-  std::vector<int> component(parent.size());
-  for (std::size_t i = 0; i < parent.size(); ++i)
-  {
-    component[i] = find(static_cast<int>(i));
-  }
-  return component;
-}
-}
 
 void ComponentsDisagree(const SurfaceMesh& m, const GridField& field, const TopologyOptions& o,
   const Blocks& blocks, const std::vector<char>& occupied, std::vector<char>& marked,
@@ -58,13 +22,13 @@ void ComponentsDisagree(const SurfaceMesh& m, const GridField& field, const Topo
     return static_cast<std::size_t>(c[0]) +
       static_cast<std::size_t>(nc[0]) * (c[1] + static_cast<std::size_t>(nc[1]) * c[2]);
   };
+  // (A serial run's: the field's window is the whole grid.)
   const auto inside = [&](const std::array<int, 3>& q) {
     return v[static_cast<std::size_t>(q[0]) +
              static_cast<std::size_t>(d[0]) * (q[1] + static_cast<std::size_t>(d[1]) * q[2])] >=
       o.iso;
   };
-  // Whether the corners of cell c's face across `axis` (side 0: low, 1: high) straddle iso, and
-  // whether the cell's own corners do (a surface cell), the latter found once per cell.
+  // Whether the corners of cell c's face across `axis` (side 0: low, 1: high) straddle iso.
   const auto faceStraddles = [&](const std::array<int, 3>& c, int axis, int side) {
     int in = 0;
     for (int corner = 0; corner < 4; ++corner)
@@ -77,6 +41,7 @@ void ComponentsDisagree(const SurfaceMesh& m, const GridField& field, const Topo
     }
     return in > 0 && in < 4;
   };
+  // Whether an occupied cell's corners straddle iso (a surface cell), found once per cell.
   std::vector<char> kind(occupied.size(), 0); // 0 not looked at, 1 surface cell, 2 not
   const auto surfaceCell = [&](const std::array<int, 3>& c) {
     char& k = kind[cell(c)];
@@ -114,9 +79,19 @@ void ComponentsDisagree(const SurfaceMesh& m, const GridField& field, const Topo
   // Merges: each surface cell holding a vertex starts with the vertex's mesh component, and the
   // labels grow over the surface breadth first; where two meet, the field's surface joins two
   // pieces of the mesh (two balls fused through a bridge thinner than the coverage, which
-  // leaves no cell uncovered).
-  const std::vector<int> component = MeshComponents(m);
+  // leaves no cell uncovered). In the same pass, for splits, the reached cells are joined into
+  // the connected pieces of the field's surface (union-find over the same neighbours).
+  constexpr std::size_t none = static_cast<std::size_t>(-1);
+  const std::vector<int> component = ComponentLabels(m.points.size(), m.triangles);
   std::vector<int> label(occupied.size(), -1);
+  std::vector<std::size_t> parent(occupied.size(), none); // a reached cell's piece, union-find
+  const auto piece = [&parent](std::size_t x) {
+    while (parent[x] != x)
+    {
+      x = parent[x] = parent[parent[x]];
+    }
+    return x;
+  };
   std::vector<std::array<int, 3>> queue; // the surface cells reached, in order
   std::vector<std::array<int, 3>> vertexCell(m.points.size(), { { -1, -1, -1 } });
   for (std::size_t p = 0; p < m.points.size(); ++p)
@@ -128,6 +103,7 @@ void ComponentsDisagree(const SurfaceMesh& m, const GridField& field, const Topo
       if (label[cell(c)] < 0)
       {
         label[cell(c)] = component[p];
+        parent[cell(c)] = cell(c);
         queue.push_back(c);
       }
     }
@@ -141,6 +117,7 @@ void ComponentsDisagree(const SurfaceMesh& m, const GridField& field, const Topo
       if (other < 0)
       {
         other = own;
+        parent[cell(q)] = cell(q);
         queue.push_back(q);
       }
       else if (other != own)
@@ -149,49 +126,24 @@ void ComponentsDisagree(const SurfaceMesh& m, const GridField& field, const Topo
         markCell(c);
         markCell(q);
       }
+      parent[piece(cell(q))] = piece(cell(c));
     });
   }
 
-  // Splits: the reached cells in connected pieces of the field's surface (the same
-  // neighbours); a mesh component with vertices on two pieces is joined where the field is not:
-  // its edges between cells of two pieces, or to a cell on none, are marked.
-  std::vector<int> piece(occupied.size(), -1);
-  int pieces = 0;
-  std::vector<std::array<int, 3>> stack;
-  for (const std::array<int, 3>& seed : queue)
-  {
-    if (piece[cell(seed)] >= 0)
-    {
-      continue;
-    }
-    piece[cell(seed)] = pieces;
-    stack.push_back(seed);
-    while (!stack.empty())
-    {
-      const std::array<int, 3> c = stack.back();
-      stack.pop_back();
-      forEachNeighbour(c, [&](const std::array<int, 3>& q) {
-        if (piece[cell(q)] < 0)
-        {
-          piece[cell(q)] = pieces;
-          stack.push_back(q);
-        }
-      });
-    }
-    ++pieces;
-  }
-  std::vector<int> vertexPiece(m.points.size(), -1);
-  std::vector<int> firstPiece(m.points.size(), -1); // by component (its smallest vertex)
-  std::vector<char> spans(m.points.size(), 0);      // by component: on two pieces or more
+  // A mesh component with vertices on two pieces is joined where the field is not: its edges
+  // between cells of two pieces, or to a cell on none, are marked.
+  std::vector<std::size_t> vertexPiece(m.points.size(), none);
+  std::vector<std::size_t> firstPiece(m.points.size(), none); // by component label
+  std::vector<char> spans(m.points.size(), 0);                // by component: on two pieces or more
   for (std::size_t p = 0; p < m.points.size(); ++p)
   {
     if (vertexCell[p][0] < 0)
     {
       continue;
     }
-    vertexPiece[p] = piece[cell(vertexCell[p])];
-    int& first = firstPiece[component[p]];
-    first = first < 0 ? vertexPiece[p] : first;
+    vertexPiece[p] = piece(cell(vertexCell[p]));
+    std::size_t& first = firstPiece[component[p]];
+    first = first == none ? vertexPiece[p] : first;
     spans[component[p]] = spans[component[p]] || first != vertexPiece[p];
   }
   for (const Triangle& t : m.triangles)
@@ -203,7 +155,7 @@ void ComponentsDisagree(const SurfaceMesh& m, const GridField& field, const Topo
     for (int e = 0; e < 3; ++e)
     {
       const int a = t[e], b = t[(e + 1) % 3];
-      if (vertexPiece[a] != vertexPiece[b] || vertexPiece[a] < 0)
+      if (vertexPiece[a] != vertexPiece[b] || vertexPiece[a] == none)
       {
         ++found.parted;
         for (const int w : { a, b })
