@@ -1,5 +1,6 @@
 #include "Velocity.h"
 
+#include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include <cmath>
@@ -61,19 +62,24 @@ int VelocityRows(const FieldSample& s, const VelocityOptions& o, double l,
 void SolveDamped(const Eigen::Matrix<double, 6, 3>& A, const Eigen::Matrix<double, 6, 1>& b,
   int rows, double threshold, const Vec3& prior, VelocityResult& r)
 {
-  const auto Au = A.topRows(rows);
-  const auto bu = b.head(rows);
   r.valid = false;
-  if (!Au.allFinite() || !bu.allFinite() || !prior.allFinite())
+  // Rows past `rows` are zero: they change neither the singular values, nor V, nor U'b, so the
+  // factorisations can have fixed sizes. A = Q [R; 0] (Householder), then R = U S V' (Jacobi):
+  // the singular values of A to round-off of sigma_max, as an SVD of A itself gives them, at a
+  // fraction of the cost of Eigen's dynamic-size SVD.
+  Eigen::Matrix<double, 6, 3> Az = Eigen::Matrix<double, 6, 3>::Zero();
+  Eigen::Matrix<double, 6, 1> bz = Eigen::Matrix<double, 6, 1>::Zero();
+  Az.topRows(rows) = A.topRows(rows);
+  bz.head(rows) = b.head(rows);
+  if (!Az.allFinite() || !bz.allFinite() || !prior.allFinite())
   {
     return;
   }
-  // Thin U needs a dynamic column count in Eigen 3.4 (it asserts otherwise).
-  Eigen::JacobiSVD<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 3>> svd(
-    Au, Eigen::ComputeThinU | Eigen::ComputeFullV);
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> sigmaThin = svd.singularValues();
-  Vec3 sigma = Vec3::Zero();
-  sigma.head(sigmaThin.size()) = sigmaThin;
+  const Eigen::HouseholderQR<Eigen::Matrix<double, 6, 3>> qr(Az);
+  const Mat3 R = qr.matrixQR().topRows<3>().triangularView<Eigen::Upper>();
+  const Eigen::Matrix<double, 6, 1> qtb = qr.householderQ().adjoint() * bz;
+  const Eigen::JacobiSVD<Mat3> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vec3 sigma = svd.singularValues();
   if (!(sigma[0] > 0.0))
   {
     return;
@@ -82,19 +88,18 @@ void SolveDamped(const Eigen::Matrix<double, 6, 3>& A, const Eigen::Matrix<doubl
   // solution is continuous in the data, a barely determined direction cannot get a huge
   // velocity (at most |u'b| / (2 lambda)), and undetermined directions take the prior.
   const double lambda = threshold * sigma[0];
-  const Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1> ub = svd.matrixU().transpose() * bu;
+  const Vec3 ub = svd.matrixU().transpose() * qtb.head<3>();
   r.v = Vec3::Zero();
   r.rank = 0;
   for (int k = 0; k < 3; ++k)
   {
     const Vec3 vk = svd.matrixV().col(k);
     const double denom = sigma[k] * sigma[k] + lambda * lambda;
-    const double fromRows = (k < ub.size()) ? sigma[k] * ub[k] / denom : 0.0;
-    r.v += (fromRows + (lambda * lambda / denom) * vk.dot(prior)) * vk;
+    r.v += (sigma[k] * ub[k] / denom + (lambda * lambda / denom) * vk.dot(prior)) * vk;
     r.rank += (sigma[k] > lambda) ? 1 : 0;
   }
   r.determinacy = sigma[2] / sigma[0];
-  r.residual = (Au * r.v - bu).norm();
+  r.residual = (Az * r.v - bz).norm();
   r.valid = r.v.allFinite();
 }
 
