@@ -125,6 +125,7 @@ QUALITY = [
     ('angle_p1', 'min-angle 1st percentile (deg)', lambda v: num(v, '%.1f')),
     ('edge_ratio', 'edge length p99 / median', lambda v: num(v, '%.1f')),
     ('step_ratio', 'largest step / fastest particle\'s', num),
+    ('folded', 'triangles folded over (facing against the field)', pct),
 ]
 
 

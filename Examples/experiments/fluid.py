@@ -22,6 +22,9 @@ The measures (issue 11), every MEASURE_EVERY frames and at the checkpoints:
   of the tracked mesh's triangles (vtkDistancePolyDataFilter); beside it the surface distance: the tracked vertices' distance to the fresh
   contour (median and 95th percentile, in cells);
 - mesh quality: 1st percentile of the triangles' minimum angles, edge length p99 / median;
+- folded: the share of triangles that face against the field, where the mesh has folded over
+  (the cosine of the triangle's normal and the field's gradient at its centroid, both as the
+  start's orientation has them, below -0.5);
 - largest step: the longest vertex displacement of a step over the fastest particle's path in
   that step (1 = as far as the fastest particle moves).
 
@@ -330,6 +333,35 @@ def coverage_and_distance(fresh, mesh, h):
             float(np.percentile(to_fresh, 95)))
 
 
+def facing(image, pts, tris):
+    """Per triangle: the cosine of its normal and grad f (trilinear, Projector) at its centroid;
+    NaN where the field has no gradient there."""
+    if len(tris) == 0:
+        return np.zeros(0)
+    a, b, c = pts[tris[:, 0]], pts[tris[:, 1]], pts[tris[:, 2]]
+    n = np.cross(b - a, c - a)
+    _, g, valid = Projector(image).sample((a + b + c) / 3.0)
+    norm = np.linalg.norm(n, axis=1) * np.linalg.norm(g, axis=1)
+    cos = np.full(len(tris), np.nan)
+    ok = valid & (norm > 0.0)
+    cos[ok] = (n[ok] * g[ok]).sum(1) / norm[ok]
+    return cos
+
+
+def orientation(image, pts, tris):
+    """+1 or -1: the sign of the start's triangles against grad f (the median cosine's)."""
+    cos = facing(image, pts, tris)
+    cos = cos[np.isfinite(cos)]
+    return 1.0 if len(cos) == 0 or np.median(cos) >= 0.0 else -1.0
+
+
+def folded_share(image, pts, tris, sign):
+    """The share of triangles facing against the field (sign * cosine < -0.5)."""
+    cos = sign * facing(image, pts, tris)
+    cos = cos[np.isfinite(cos)]
+    return float(np.mean(cos < -0.5)) if len(cos) else np.nan
+
+
 def edge_ratio(pts, edges):
     """Edge length p99 / median."""
     lengths = np.linalg.norm(pts[edges[:, 0]] - pts[edges[:, 1]], axis=1)
@@ -353,7 +385,7 @@ def label_agreement(carried, particles, pts):
 
 # --- one run --------------------------------------------------------------------------------------
 SERIES = ('stopped', 'labels', 'velerr', 'coverage', 'dist_med', 'dist_p95', 'angle_p1',
-          'edge_ratio', 'step_ratio')
+          'edge_ratio', 'step_ratio', 'folded')
 
 
 def make_run(scene, pvd, method, bounds, out=None, quick=False, render_times=(), until=None):
@@ -434,6 +466,8 @@ def run_one(run):
         mesh0.GetPoints().GetData()).astype(np.float64))
     series['angle_p1'][0] = float(np.percentile(runner.triangle_min_angles(pts, tris), 1))
     series['edge_ratio'][0] = edge_ratio(pts, edges)
+    sign = orientation(field.GetOutput(), pts, tris)  # the start's (contour, remeshed or not)
+    series['folded'][0] = folded_share(field.GetOutput(), pts, tris, sign)
     snapshots, rows = {}, []
     step_ms = []
     for k in range(1, n):
@@ -489,6 +523,7 @@ def run_one(run):
             mesh.SetPolys(polys)
             cov, dmed, dp95 = coverage_and_distance(contour(image), mesh, h)
             series['coverage'][k], series['dist_med'][k], series['dist_p95'][k] = cov, dmed, dp95
+            series['folded'][k] = folded_share(image, pts, tris, sign)
         if k in render_index:
             snapshots[float(times[k])] = (pts.copy(), carried.copy(), tris.copy())
         p_prev = p_next

@@ -7,7 +7,8 @@ the committed tiny SPH scene and on synthetic data:
 - Shepard interpolation reproduces a constant velocity exactly and a linear one to first order,
   and the velocity error is 0 for the reference itself and 1 for a mesh at rest;
 - the majority label is the most frequent label within the radius;
-- the projection puts points onto f = 0 of a metaball field.
+- the projection puts points onto f = 0 of a metaball field;
+- the folded share is 0 on a contour and counts exactly the triangles turned over.
 """
 import unittest
 
@@ -150,3 +151,28 @@ class Projection(unittest.TestCase):
 
 if __name__ == '__main__':
     unittest.main(verbosity=2)
+
+
+class Folded(unittest.TestCase):
+    def test_turned_over_triangles(self):
+        field = vtkMetaballField()
+        field.SetInputData(fluid.point_cloud(np.array([[0.0, 0.0, 0.0]])))
+        field.SetDefaultRadius(1.0)
+        field.SetThreshold(0.3)
+        field.SetSampleSpacing(0.05)
+        field.Update()
+        image = field.GetOutput()
+        mesh = fluid.contour(image)
+        pts = fluid.numpy_of(mesh.GetPoints().GetData()).astype(np.float64)
+        tris = fluid.triangles(mesh)
+        sign = fluid.orientation(image, pts, tris)
+        self.assertEqual(fluid.folded_share(image, pts, tris, sign), 0.0)
+        # the start's orientation, whichever it is: reversed triangles all face against it
+        self.assertEqual(fluid.folded_share(image, pts, tris[:, ::-1], sign), 1.0)
+        self.assertEqual(fluid.orientation(image, pts, tris[:, ::-1]), -sign)
+        # a cap turned over (the triangles with centroid z > 0.3): that share, exactly
+        cap = pts[tris].mean(axis=1)[:, 2] > 0.3
+        turned = tris.copy()
+        turned[cap] = turned[cap][:, ::-1]
+        self.assertGreater(cap.mean(), 0.05)
+        self.assertAlmostEqual(fluid.folded_share(image, pts, turned, sign), cap.mean(), 12)
