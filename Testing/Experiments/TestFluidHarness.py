@@ -44,6 +44,17 @@ def particles(x, v, labels=None):
     return fluid.Particles(poly, labels, int(labels.max() - labels.min() + 1))
 
 
+def one_ball():
+    """The field of one metaball of radius 1 at the origin, threshold 0.3, spacing 0.05."""
+    field = vtkMetaballField()
+    field.SetInputData(fluid.point_cloud(np.array([[0.0, 0.0, 0.0]])))
+    field.SetDefaultRadius(1.0)
+    field.SetThreshold(0.3)
+    field.SetSampleSpacing(0.05)
+    field.Update()
+    return field.GetOutput()
+
+
 class Labels(unittest.TestCase):
     def test_start_is_all_right(self):
         for m in (fluid.CEILING, 'normal'):
@@ -128,13 +139,7 @@ class Velocity(unittest.TestCase):
 
 class Projection(unittest.TestCase):
     def test_onto_the_surface(self):
-        field = vtkMetaballField()
-        field.SetInputData(fluid.point_cloud(np.array([[0.0, 0.0, 0.0]])))
-        field.SetDefaultRadius(1.0)
-        field.SetThreshold(0.3)
-        field.SetSampleSpacing(0.05)
-        field.Update()
-        proj = fluid.Projector(field.GetOutput())
+        proj = fluid.Projector(one_ball())
         rng = np.random.default_rng(3)
         d = rng.normal(size=(100, 3))
         d /= np.linalg.norm(d, axis=1)[:, None]
@@ -155,13 +160,7 @@ if __name__ == '__main__':
 
 class Folded(unittest.TestCase):
     def test_turned_over_triangles(self):
-        field = vtkMetaballField()
-        field.SetInputData(fluid.point_cloud(np.array([[0.0, 0.0, 0.0]])))
-        field.SetDefaultRadius(1.0)
-        field.SetThreshold(0.3)
-        field.SetSampleSpacing(0.05)
-        field.Update()
-        image = field.GetOutput()
+        image = one_ball()
         mesh = fluid.contour(image)
         pts = fluid.numpy_of(mesh.GetPoints().GetData()).astype(np.float64)
         tris = fluid.triangles(mesh)
