@@ -147,7 +147,13 @@ ProjectionResult ProjectOntoLevelSet(const GridField& field, double iso, Vec3& x
     {
       *gradient = jet.g;
     }
-    if (len <= tolerance)
+    // Converged: a step below the tolerance, or one so short that the next step would be: Newton
+    // converges quadratically, the residual after a step of length L being about
+    // |f_nn| / (2 |grad f|) L^2 (f_nn the second derivative along the step), which is below a
+    // thousandth of the tolerance when L^2 <= 1e-3 tolerance h and |f_nn| / |grad f| <= 2 / h
+    // (any field the grid resolves), and below the tolerance up to 2000 / h. It saves the
+    // evaluation that would only confirm the point (a third of fairing's on fine grids).
+    if (len <= tolerance || len * len <= 1e-3 * tolerance * field.MeanSpacing())
     {
       return ProjectionResult::Converged;
     }

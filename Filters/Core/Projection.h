@@ -53,7 +53,9 @@ enum class ProjectionResult
 };
 
 /// Newton projection onto f = iso (paper Eq. 12): x <- x - (f - iso) g / |g|^2, each step
-/// shortened to at most maxStep, until the step is below tolerance (both in length units). In
+/// shortened to at most maxStep, until the step is below tolerance (both in length units), or
+/// short enough that the next would be far below it (its square below 1e-3 tolerance times the
+/// mean grid spacing: Newton's residual after it is about the square times f_nn / 2|grad f|). In
 /// the box: on the faces x is on, and each face a step runs into, the step moves within the face
 /// (g without its components across the faces; a face is released where |g along the faces| <
 /// 0.1 |g| and the step leaves it inward); a step that would leave the box stops on it. Identical

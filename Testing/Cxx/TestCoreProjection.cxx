@@ -5,6 +5,10 @@
 //  - From the flat region of a metaball (f = -T exactly, zero gradient), Newton cannot start
 //    (Degenerate), and FindSurfaceAlong finds the nearest crossing along a direction, either way;
 //    along a direction that misses the surface it fails and leaves the point as it was.
+//  - Convergence: a Newton step below the tolerance, or one whose square is below 1e-3 times the
+//    tolerance times the spacing (the next step would be far below the tolerance), ends the
+//    projection after one evaluation; a longer step does not; and every converged point is
+//    within the tolerance of the surface (first-order distance |f - iso| / |grad f|).
 #include "CoreTestUtilities.h"
 #include "Projection.h"
 
@@ -112,11 +116,64 @@ void TestFlatRegion()
     Check(y == start, "and leaves the point where it was");
   }
 }
+
+void TestConvergence()
+{
+  const Vec3 c(0.1, -0.05, 0.02);
+  const GridField field = SampleField([&](const Vec3& x) { return Ball(x, c); }, 41, -1.0, 1.0);
+  const double h = field.MeanSpacing();
+  const double tol = 1e-9 * h;
+  const double shortStep = std::sqrt(1e-3 * tol * h); // 1e-6 h
+  const auto distance = [&field](const Vec3& x) {
+    Jet jet;
+    field.Evaluate(x, 1, jet);
+    return std::abs(jet.f) / jet.g.norm();
+  };
+  int checked = 0;
+  for (double a : { 0.3, 1.1, 2.0, 2.9, 4.4, 5.5 })
+  {
+    const Vec3 dir(std::cos(a) * std::sin(0.7 * a + 0.4), std::sin(a) * std::sin(0.7 * a + 0.4),
+      std::cos(0.7 * a + 0.4));
+    Vec3 onSurface = c + R0 * dir;
+    Check(ProjectOntoLevelSet(field, 0.0, onSurface, 20, tol, 4.0 * h) ==
+        ProjectionResult::Converged,
+      "a point near the sphere converges");
+    Check(distance(onSurface) <= tol, "within the tolerance", distance(onSurface) / h);
+    Jet jet;
+    field.Evaluate(onSurface, 1, jet);
+    const Vec3 n = jet.g.normalized();
+    // Off the surface along the normal by d: Newton's first step is d to first order.
+    for (double d : { 3 * tol, 0.5 * shortStep, 0.9 * shortStep })
+    {
+      for (double sign : { 1.0, -1.0 })
+      {
+        Vec3 x = onSurface + sign * d * n;
+        Check(ProjectOntoLevelSet(field, 0.0, x, 1, tol, 4.0 * h) == ProjectionResult::Converged,
+          "a step shorter than sqrt(1e-3 tolerance h) converges at once", d / h);
+        Check(distance(x) <= 1e-3 * tol, "a thousandth of the tolerance from the surface",
+          distance(x) / tol);
+        ++checked;
+      }
+    }
+    for (double d : { 2.0 * shortStep, 1e-3 * h, 0.2 * h })
+    {
+      Vec3 x = onSurface + d * n;
+      Check(ProjectOntoLevelSet(field, 0.0, x, 1, tol, 4.0 * h) == ProjectionResult::NotConverged,
+        "a longer step does not end the projection", d / h);
+      Check(ProjectOntoLevelSet(field, 0.0, x, 20, tol, 4.0 * h) == ProjectionResult::Converged,
+        "and more steps converge", d / h);
+      Check(distance(x) <= tol, "within the tolerance", distance(x) / tol);
+      ++checked;
+    }
+  }
+  Check(checked == 54, "every case ran", checked);
+}
 }
 
 int main()
 {
   TestBox();
   TestFlatRegion();
+  TestConvergence();
   return Finish("TestCoreProjection");
 }

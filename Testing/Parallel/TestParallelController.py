@@ -48,10 +48,16 @@ for name in sys.argv[1:]:
         if not tracker.GetDistributed():
             failures.append('%s, %s: rank %d did not track distributed' % (name, method_name, rank))
         # No field evaluation outside the ghost levels, no vertex stranded (the warning of a run
-        # that may differ from serial), no error.
-        if messages.warnings or messages.errors:
-            failures.append('%s, %s: rank %d said %s' % (name, method_name, rank,
-                                                        messages.warnings + messages.errors))
+        # that may differ from serial), no error. Except one: rigid completion on the tiny SPH
+        # scene steps up to 5-8 times its fastest particle's move (several cells), so a change of
+        # round-off can put one of its stencils past the 16 ghost levels at some step; that
+        # warning is allowed there, and the comparison with serial below still holds it to 1e-9.
+        expected = [w for w in messages.warnings if name == pu.FLUID and
+                    method == vtkSurfaceTracker.RIGID_COMPLETION and
+                    'fell outside their process' in w]
+        unexpected = [w for w in messages.warnings if w not in expected] + messages.errors
+        if unexpected:
+            failures.append('%s, %s: rank %d said %s' % (name, method_name, rank, unexpected))
         pieces[method_name] = vtkPolyData()
         pieces[method_name].DeepCopy(tracker.GetOutput())
         sent[method_name] = tracker.GetSentBytes()
