@@ -1,0 +1,107 @@
+"""Probe (not part of run_all): where a fluid scene's tracked mesh loses its labels. Tracks one
+cached SPH scene with the defaults (or tracker properties given with --set) and, at each
+checkpoint, splits the vertices by where they are and prints for each part its share of the
+vertices, the labels carried right (experiment 9's measure), the share off by two bands or more
+(a label band is 0.1 m: such a vertex is ten cells or more from its material), and the share
+next to a folded triangle (one facing against the field, as experiment 9's `folded`):
+  - by the distance to the container's faces: on a face (< 0.5 cell), near one (0.5-3 cells),
+    free (3 cells or more); and, within 3 cells, by the nearest face;
+  - next to a folded triangle or not.
+RESULTS.md section 9's research log, e.g.
+
+    PYTHONPATH=build/lib/python3.11/site-packages:Examples/fluids \\
+        /usr/bin/python3 Examples/experiments/probes/fluid_where.py --scene dambreak --until 2.0
+"""
+import argparse
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
+sys.path.insert(0, os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(ROOT, 'Examples', 'fluids'))
+import fluid  # noqa: E402
+import particle_series  # noqa: E402
+
+FACES = ['x low', 'y low', 'z low (floor)', 'x high', 'y high', 'z high']
+
+
+def line(name, part, valid, right, off, folded):
+    m = part & valid
+    if m.sum() == 0:
+        return
+    print('   %-28s %5.1f %% of the vertices, labels right %5.1f %%, off by 2+ bands %5.1f %%, '
+          'folded %5.1f %%' % (name, 100.0 * m.sum() / valid.sum(), 100.0 * right[m].mean(),
+                              100.0 * np.mean(off[m] >= 2), 100.0 * folded[m].mean()))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument('--scene', default='dambreak', help='a cached scene in out/fluids')
+    ap.add_argument('--until', type=float, default=2.0, help='last time tracked (s)')
+    ap.add_argument('--at', default='0.6,1.0,1.4,2.0', help='checkpoints (s)')
+    ap.add_argument('--set', action='append', default=[], metavar='PROPERTY=VALUE',
+                    help='a vtkSurfaceTracker property (Python literal)')
+    a = ap.parse_args()
+    from vtkmodules.vtkCommonCore import vtkSMPTools
+    from surfacetracking import vtkSurfaceTracker
+    vtkSMPTools.SetBackend('Sequential')
+    pvd = os.path.join(ROOT, 'out', 'fluids', a.scene, 'particles.pvd')
+    info = fluid.scene_info(pvd)
+    source = particle_series.ParticleSeries(pvd)
+    times = np.array(source.times)
+    times = times[times <= a.until + 1e-9]
+    checks = [float(c) for c in a.at.split(',')]
+    field = fluid.make_field(source, info, 'container')
+    field.UpdateTimeStep(times[0])
+    h = min(field.GetOutput().GetSpacing())
+    x0 = fluid.numpy_of(source.frame(0).GetPoints().GetData()).astype(np.float64)
+    labels = fluid.labels_of(x0, fluid.LABEL_BANDS.get(a.scene, fluid.LABEL_BAND))
+    n_labels = int(labels.max() - labels.min() + 1)
+    tracker = vtkSurfaceTracker()
+    tracker.SetInputConnection(field.GetOutputPort())
+    tracker.SetSurfaceData(fluid.labelled_mesh(
+        field.GetOutput(), fluid.Particles(source.frame(0), labels, n_labels)))
+    for s in a.set:
+        name, value = s.split('=', 1)
+        getattr(tracker, 'Set' + name)(eval(value))
+    tracker.UpdateTimeStep(times[0])
+    start = tracker.GetOutput()
+    sign = fluid.orientation(field.GetOutput(), fluid.numpy_of(
+        start.GetPoints().GetData()).astype(np.float64), fluid.triangles(start))
+    box = np.array(info['container'], dtype=np.float64).reshape(2, 3)
+    for k in range(1, len(times)):
+        tracker.UpdateTimeStep(times[k])
+        if not any(abs(times[k] - c) < 1e-6 for c in checks):
+            continue
+        out = tracker.GetOutput()
+        pts = fluid.numpy_of(out.GetPoints().GetData()).astype(np.float64)
+        carried = fluid.numpy_of(out.GetPointData().GetArray('Label')).astype(np.int64)
+        ref, valid = fluid.Particles(source.frame(k), labels, n_labels).majority_label(pts)
+        right = (carried == ref) & valid
+        off = np.abs(carried - ref)
+        tris = fluid.triangles(out)
+        cos = sign * fluid.facing(field.GetOutput(), pts, tris)
+        folded = np.zeros(len(pts), dtype=bool)
+        for c in range(3):
+            np.logical_or.at(folded, tris[:, c], cos < -0.5)
+        faces = np.concatenate([np.abs(pts - box[0]), np.abs(pts - box[1])], axis=1) / h
+        nearest, wall = np.argmin(faces, axis=1), faces.min(axis=1)
+        print('t = %.2f s: %d vertices, labels right %.1f %% (off by one band %.1f %%, by two or '
+              'more %.1f %%), folded %.1f %%' % (
+                  times[k], len(pts), 100 * right[valid].mean(), 100 * np.mean(off[valid] == 1),
+                  100 * np.mean(off[valid] >= 2), 100 * folded[valid].mean()))
+        line('on a face (< 0.5 cell)', wall < 0.5, valid, right, off, folded)
+        line('near a face (0.5-3 cells)', (wall >= 0.5) & (wall < 3), valid, right, off, folded)
+        line('free (3 cells or more)', wall >= 3, valid, right, off, folded)
+        for f in range(6):
+            line('within 3 cells of %s' % FACES[f], (nearest == f) & (wall < 3), valid, right,
+                 off, folded)
+        line('next to a folded triangle', folded, valid, right, off, folded)
+        line('elsewhere', ~folded, valid, right, off, folded)
+
+
+if __name__ == '__main__':
+    main()
