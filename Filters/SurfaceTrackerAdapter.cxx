@@ -31,7 +31,8 @@ TrackerOptions MakeOptions(vtkSurfaceTracker* f)
   o.fairing.adaptiveStiffness = f->GetAdaptiveStiffness();
   static_assert(vtkSurfaceTracker::PROJECT_EACH_PASS == int(FairingProjection::EachPass) &&
       vtkSurfaceTracker::PROJECT_ONCE == int(FairingProjection::Once) &&
-      vtkSurfaceTracker::PROJECT_NEWTON_STEP == int(FairingProjection::NewtonStep),
+      vtkSurfaceTracker::PROJECT_NEWTON_STEP == int(FairingProjection::NewtonStep) &&
+      vtkSurfaceTracker::PROJECT_LOCAL_QUADRIC == int(FairingProjection::LocalQuadric),
     "vtkSurfaceTracker::FairingProjections must match surftrack::FairingProjection");
   o.fairing.projection = static_cast<FairingProjection>(f->GetFairingProjection());
   // One property for both: every Newton projection of the step and of the fairing.

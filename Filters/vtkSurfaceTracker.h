@@ -33,10 +33,11 @@
  *  4. Time stepping: explicit midpoint rule (band flow: the fitted displacement), then Newton
  *     projection onto the surface of frame n+1 (paper Eq. 12).
  *  5. Fairing (paper Sec. 3.4): FairingIterations passes of one-ring springs with the initial edge
- *     lengths in the tangent plane, put back onto the surface as FairingProjection says (after
- *     each pass, the paper's; one Newton step per pass; or once after the last pass). With band
- *     flow the rest lengths follow the fitted strain of each step, and fairing moves no vertex
- *     farther than half the largest step of its one-ring.
+ *     lengths in the tangent plane, put back onto the surface as FairingProjection says (on each
+ *     vertex's second-order model of the field near it, then once on the field, the default;
+ *     after each pass, the paper's; one Newton step per pass; or once after the last pass).
+ *     With band flow the rest lengths follow the fitted strain of each step, and fairing moves
+ *     no vertex farther than half the largest step of its one-ring.
  *
  * Time: UpdateTimeStep(t) gives the mesh advected from StartTime through every frame up to the
  * last time step <= t (the filter asks its input for each frame in turn with CONTINUE_EXECUTING).
@@ -125,7 +126,8 @@ public:
   {
     PROJECT_EACH_PASS = 0,  ///< the paper's: a Newton projection after every fairing pass
     PROJECT_ONCE = 1,       ///< the passes in the tangent planes, one projection after the last
-    PROJECT_NEWTON_STEP = 2 ///< one Newton step per pass, its gradient the next tangent plane
+    PROJECT_NEWTON_STEP = 2, ///< one Newton step per pass, its gradient the next tangent plane
+    PROJECT_LOCAL_QUADRIC = 3 ///< each vertex's second-order model of the field, near its point
   };
   /// Values of the Status point array.
   enum VertexStatus
@@ -277,12 +279,22 @@ public:
   /// last (PROJECT_NEWTON_STEP, about 1.2 evaluations per vertex and pass, the paper's errors on
   /// its scenes but worse labels on an SPH fluid); or once after the last pass, every pass moving
   /// the vertices in their tangent planes at the start of fairing (PROJECT_ONCE, about four
-  /// evaluations per vertex in all, slightly different results). Default PROJECT_EACH_PASS.
-  vtkSetClampMacro(FairingProjection, int, PROJECT_EACH_PASS, PROJECT_NEWTON_STEP);
+  /// evaluations per vertex in all, slightly different results); or on each vertex's
+  /// second-order model of the field (its value, gradient and Hessian at the vertex), which
+  /// stands for the field within a quarter of a cell of the vertex and is taken again where the
+  /// vertex moves farther, and a projection on the field after the last pass
+  /// (PROJECT_LOCAL_QUADRIC, about three evaluations per vertex in all where fairing's moves are
+  /// short, the paper's scheme to the field's third derivatives times the cube of the move).
+  /// Default PROJECT_LOCAL_QUADRIC.
+  vtkSetClampMacro(FairingProjection, int, PROJECT_EACH_PASS, PROJECT_LOCAL_QUADRIC);
   vtkGetMacro(FairingProjection, int);
   void SetFairingProjectionToEachPass() { this->SetFairingProjection(PROJECT_EACH_PASS); }
   void SetFairingProjectionToOnce() { this->SetFairingProjection(PROJECT_ONCE); }
   void SetFairingProjectionToNewtonStep() { this->SetFairingProjection(PROJECT_NEWTON_STEP); }
+  void SetFairingProjectionToLocalQuadric()
+  {
+    this->SetFairingProjection(PROJECT_LOCAL_QUADRIC);
+  }
   ///@}
 
   ///@{

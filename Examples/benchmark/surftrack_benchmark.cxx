@@ -174,8 +174,8 @@ void DefineOptions(CommandLine& cl, Settings& s)
     .DefaultText("10, and curvature also with 0");
   cl.Integer("--fairing-projection", "N",
       "vtkSurfaceTracker::FairingProjection of every run: 0 each pass (the paper's), 1 once, "
-      "2 one Newton step per pass",
-      Bind(s.fairingProjection), 0, vtkSurfaceTracker::PROJECT_NEWTON_STEP)
+      "2 one Newton step per pass, 3 each vertex's local quadric",
+      Bind(s.fairingProjection), 0, vtkSurfaceTracker::PROJECT_LOCAL_QUADRIC)
     .DefaultText("the filter's");
   cl.Flag("--no-filter", "skip the vtkSurfaceTracker runs (e.g. to profile MeshTracker::Step)",
     Bind(s.filter), false);

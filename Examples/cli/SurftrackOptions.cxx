@@ -19,7 +19,8 @@ const Choices Formulas = { { "kanatani", vtkSurfaceTracker::KANATANI },
   { "belyaev", vtkSurfaceTracker::BELYAEV } };
 const Choices FairingProjections = { { "each-pass", vtkSurfaceTracker::PROJECT_EACH_PASS },
   { "once", vtkSurfaceTracker::PROJECT_ONCE },
-  { "newton-step", vtkSurfaceTracker::PROJECT_NEWTON_STEP } };
+  { "newton-step", vtkSurfaceTracker::PROJECT_NEWTON_STEP },
+  { "local-quadric", vtkSurfaceTracker::PROJECT_LOCAL_QUADRIC } };
 
 const char* const Description =
   "\n"
@@ -98,7 +99,8 @@ void DefineOptions(CommandLine& cl, Options& o)
     p(&T::SetFairingStiffness, &T::GetFairingStiffness), Bounds::In(0.0, 1.0));
   cl.Choice("--fairing-projection", "NAME",
     "back onto the surface after every fairing pass (each-pass, the paper's), once after the "
-    "last (once), or one Newton step per pass (newton-step)",
+    "last (once), one Newton step per pass (newton-step), or on each vertex's second-order "
+    "model of the field (local-quadric)",
     p(&T::SetFairingProjection, &T::GetFairingProjection), FairingProjections);
   cl.Flag("--adaptive-stiffness", "per-vertex stiffness S (1 - Determinacy)",
     p(&T::SetAdaptiveStiffness, &T::GetAdaptiveStiffness));

@@ -262,6 +262,145 @@ void FairThenProject(const GridField& field, double iso, const MeshRings& rings,
   });
   distribution.Sync({ Entries(X) });
 }
+// LocalQuadric: each vertex's second-order model of the field at its point on the surface,
+// q(y) = f + g.(y - c) + (y - c)' H (y - c) / 2, stands for the field while the vertex stays
+// within `Reach` cells of c (a quarter: the model's error, the third derivatives times the cube
+// of the distance, is an eighth of that at half a cell; on the SPH scenes half a cell let the
+// largest steps grow a little, docs/METHOD.md): each pass takes its tangent plane from grad q
+// and ends with Newton on q (no evaluation of the field). A vertex that leaves the reach, reaches a face of the box,
+// or whose Newton on q does not converge, is projected on the field itself, as EachPass, and its
+// model is centred again there. One projection on the field after the last pass; where it moves
+// the vertex farther than the reach, the vertex keeps its point before fairing.
+constexpr double Reach = 0.25;
+
+struct Quadric
+{
+  Vec3 c = Vec3::Zero();
+  double f = 0.0;
+  Vec3 g = Vec3::Zero();
+  Mat3 H = Mat3::Zero();
+  bool valid = false;
+};
+
+bool Centred(const GridField& field, const Vec3& x, Quadric& q)
+{
+  Jet jet;
+  q.valid = field.Evaluate(x, 2, jet) && std::isfinite(jet.f) && jet.g.allFinite() &&
+    jet.H.allFinite() && jet.g.squaredNorm() > 0.0;
+  if (q.valid)
+  {
+    q.c = x;
+    q.f = jet.f;
+    q.g = jet.g;
+    q.H = jet.H;
+  }
+  return q.valid;
+}
+
+// Newton on q from z: true (z on q's level set within the tolerance, within the reach and the
+// box, on no face) or false (z untouched).
+bool OntoQuadric(const GridField& field, const Quadric& q, double iso,
+  const ProjectionLimits& projection, double reach, Vec3& z)
+{
+  const double cell = field.MeanSpacing();
+  Vec3 y = z;
+  for (int it = 0; it < 8; ++it)
+  {
+    const Vec3 d = y - q.c;
+    const Vec3 g = q.g + q.H * d;
+    const double gg = g.squaredNorm();
+    if (!(gg > 0.0) || !std::isfinite(gg))
+    {
+      return false;
+    }
+    const Vec3 step = ((q.f + q.g.dot(d) + 0.5 * d.dot(q.H * d) - iso) / gg) * g;
+    y -= step;
+    if (!y.allFinite() || (y - q.c).norm() > reach)
+    {
+      return false;
+    }
+    // Converged as ProjectOntoLevelSet (Projection.h): a step below the tolerance, or one so
+    // short that the next would be far below it.
+    const double len = step.norm();
+    if (len <= projection.tolerance || len * len <= 1e-3 * projection.tolerance * cell)
+    {
+      if (!field.Contains(y) || FacesAt(field, y) != 0)
+      {
+        return false;
+      }
+      z = y;
+      return true;
+    }
+  }
+  return false;
+}
+
+void FairLocalQuadric(const GridField& field, double iso, const MeshRings& rings,
+  const std::vector<double>& strength, int iterations, const ProjectionLimits& projection,
+  std::vector<Vec3>& X, const ParallelFor& parallelFor, const Distribution& distribution)
+{
+  const std::vector<Vec3> start = X;
+  const double reach = Reach * field.MeanSpacing();
+  std::vector<Quadric> model(X.size());
+  std::vector<char> moving(X.size(), 0);
+  parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      moving[i] = distribution.Owns(i) && strength[i] > 0.0 &&
+        rings.offsets[i] != rings.offsets[i + 1] && Centred(field, X[i], model[i]);
+    }
+  });
+  std::vector<Vec3> next(X.size());
+  for (int it = 0; it < iterations; ++it)
+  {
+    parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        next[i] = X[i];
+        if (!moving[i])
+        {
+          continue;
+        }
+        Quadric& q = model[i];
+        const Vec3 g = q.g + q.H * (X[i] - q.c);
+        const double gnorm = g.norm();
+        Vec3 z;
+        if (!(gnorm > 0.0) || !std::isfinite(gnorm) ||
+          !SpringMove(field, rings, X, i, g / gnorm, strength[i], z))
+        {
+          continue;
+        }
+        if (OntoQuadric(field, q, iso, projection, reach, z))
+        {
+          next[i] = z;
+        }
+        else if (Projected(field, iso, projection, z))
+        {
+          next[i] = z;
+          moving[i] = Centred(field, z, q);
+        }
+      }
+    });
+    std::swap(X, next);
+    distribution.Sync({ Entries(X) });
+  }
+  parallelFor(X.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i)
+    {
+      if (!distribution.Owns(i) || !(strength[i] > 0.0) ||
+        rings.offsets[i] == rings.offsets[i + 1] || X[i] == start[i])
+      {
+        continue;
+      }
+      // The models put the vertex within their error of the surface: a projection that moves
+      // it farther than the reach found a model that did not stand for the field (a gradient
+      // that fades, a fold of the surface), and the vertex keeps its point before fairing.
+      Vec3 z = X[i];
+      X[i] = Projected(field, iso, projection, z) && (z - X[i]).norm() <= reach ? z : start[i];
+    }
+  });
+  distribution.Sync({ Entries(X) });
+}
 }
 
 void BoundFairing(const GridField& field, double iso, const MeshRings& rings,
@@ -308,6 +447,11 @@ void FairMesh(const GridField& field, double iso, const MeshRings& rings,
   if (scheme == FairingProjection::EachPass)
   {
     FairEachPass(field, iso, rings, strength, iterations, projection, X, parallelFor, distribution);
+  }
+  else if (scheme == FairingProjection::LocalQuadric)
+  {
+    FairLocalQuadric(
+      field, iso, rings, strength, iterations, projection, X, parallelFor, distribution);
   }
   else
   {

@@ -9,7 +9,7 @@
 //     (the minimiser of sum_j (|x - p_j| - L_ij)^2 satisfies x = y);
 //  3. move x_i a fraction s_i of the way to y (s_i = stiffness, or per-vertex strengths), and
 //     pull it back onto the surface with the Newton projection of paper Eq. 12.
-// That is the paper's scheme (FairingProjection::EachPass, the default): about two evaluations
+// That is the paper's scheme (FairingProjection::EachPass): about two evaluations
 // of the field per vertex and pass, those of the projection (its last gradient, within the
 // projection's tolerance of the vertex, gives the next pass's tangent plane; only the first pass
 // evaluates the field for it). FairingProjection::NewtonStep ends each pass with one Newton step
@@ -21,6 +21,16 @@
 // the vertices within their own planes (step 3 without the projection; y lies in the plane), one
 // projection after the last pass; about 4 evaluations per vertex in all, and a result that
 // differs from the paper's by the curvature times the square of the whole fairing displacement.
+// FairingProjection::LocalQuadric gives each vertex the second-order model of the field at its
+// point (value, gradient and Hessian, one evaluation): each pass takes the tangent plane from the
+// model's gradient and ends with Newton on the model, without evaluating the field, while the
+// vertex stays within a quarter of a cell of the model's centre; a vertex that moves farther,
+// reaches a face of the box, or whose Newton on the model does not converge is projected on the
+// field and its model taken again there; one projection on the field after the last pass (one
+// that moves a vertex farther than that quarter cell leaves it unfaired for the step). About
+// three evaluations per vertex in all where the moves are short, and the paper's result to the
+// field's third derivatives times the cube of the move (exactly, to round-off, on a field of
+// degree 2). LocalQuadric is the default.
 // docs/METHOD.md "Mesh fairing" has what each does to the experiments' errors.
 #ifndef SurfaceTracking_Fairing_h
 #define SurfaceTracking_Fairing_h

@@ -101,7 +101,13 @@ enum class FairingProjection
   Once = 1,
   /// Every pass ends with one Newton step, whose gradient gives the next pass its tangent plane;
   /// a projection after the last pass (about 1.2 evaluations per vertex and pass).
-  NewtonStep = 2
+  NewtonStep = 2,
+  /// Every vertex's second-order model of the field at its point (one evaluation with the
+  /// Hessian) stands for the field within a quarter of a cell of it: each pass's tangent plane and
+  /// projection come from the model, a vertex that moves farther is projected on the field and
+  /// its model taken again there; a projection on the field after the last pass (about 3
+  /// evaluations per vertex for all passes where the fairing moves are short).
+  LocalQuadric = 3
 };
 
 /// Mesh fairing after each step (Fairing.h, paper Sec. 3.4).
@@ -115,10 +121,11 @@ struct FairingOptions
   bool adaptiveStiffness = false;
   /// Newton iterations of each projection of the fairing.
   int projectionIterations = 10;
-  /// EachPass, the paper's. NewtonStep needs 2.5 times fewer evaluations of the field and gives
-  /// the paper's errors on the ball scenes, but carries the SPH scene's labels worse
-  /// (docs/METHOD.md "Mesh fairing").
-  FairingProjection projection = FairingProjection::EachPass;
+  /// LocalQuadric: about a fifth of EachPass's (the paper's) evaluations of the field, the
+  /// paper's errors on the ball scenes, and the SPH scenes' labels within their spread. NewtonStep
+  /// needs 2.5 times fewer evaluations than EachPass and gives the paper's errors on the ball
+  /// scenes, but lets the SPH scenes' largest steps grow (docs/METHOD.md "Mesh fairing").
+  FairingProjection projection = FairingProjection::LocalQuadric;
 };
 
 /// Newton projection of the vertices onto the surface (paper Eq. 12).

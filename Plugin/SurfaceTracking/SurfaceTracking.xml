@@ -568,7 +568,7 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty command="SetFairingProjection"
-                         default_values="0"
+                         default_values="3"
                          name="FairingProjection"
                          number_of_elements="1"
                          panel_visibility="advanced">
@@ -576,6 +576,7 @@
           <Entry text="Each pass" value="0" />
           <Entry text="Once" value="1" />
           <Entry text="Newton step" value="2" />
+          <Entry text="Local quadric" value="3" />
         </EnumerationDomain>
         <Documentation>
           When fairing puts its vertices back onto the surface: after every pass (Each pass,
@@ -584,7 +585,11 @@
           fairing (Once, about four evaluations per vertex in all); or by one Newton step per
           pass, whose gradient gives the next pass its tangent plane, and a projection after the
           last (Newton step, about 1.2 evaluations per vertex and pass, the paper's errors on
-          its scenes but worse labels on an SPH fluid). Default Each pass.
+          its scenes but worse labels on an SPH fluid); or on each vertex's second-order model
+          of the field (Local quadric: its value, gradient and Hessian at the vertex stand for
+          the field within a quarter of a cell of it, taken again where the vertex moves
+          farther, and a projection on the field after the last pass; about three evaluations
+          per vertex in all where fairing's moves are short). Default Local quadric.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty command="SetProjectionIterations"

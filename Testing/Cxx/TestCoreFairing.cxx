@@ -1,7 +1,8 @@
 // Fairing (Fairing.h): every projection scheme regularises a jittered mesh toward its rest
 // lengths and leaves it on the surface; on a plane, which is its own tangent plane, the schemes
 // agree to round-off; on a sphere they differ by far less than the fairing moves the vertices
-// (the curvature times the square of the displacement).
+// (the curvature times the square of the displacement), and the local quadric follows the
+// paper's scheme to round-off where the field is quadratic, and closely where it is not.
 #include "Fairing.h"
 
 #include "CoreTestUtilities.h"
@@ -88,7 +89,10 @@ double Largest(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
   return d;
 }
 
-void TestScheme(const char* name, const GridField& field, const Band& band, double agreement)
+// quadric: how far LocalQuadric may end from EachPass, relative to the largest fairing move
+// (its model is the field where the field is of degree 2 at most).
+void TestScheme(const char* name, const GridField& field, const Band& band, double agreement,
+  double quadric)
 {
   const MeshRings rings = BuildRings(band.regular, band.triangles);
   const ProjectionLimits limits{ 10, 1e-12, 0.5 };
@@ -97,7 +101,8 @@ void TestScheme(const char* name, const GridField& field, const Band& band, doub
   FairMesh(field, 0.0, rings, band.strength, 10, FairingProjection::EachPass, limits, each);
   const double moved = Largest(each, band.jittered);
   for (const FairingProjection scheme :
-    { FairingProjection::EachPass, FairingProjection::Once, FairingProjection::NewtonStep })
+    { FairingProjection::EachPass, FairingProjection::Once, FairingProjection::NewtonStep,
+      FairingProjection::LocalQuadric })
   {
     std::vector<Vec3> X = band.jittered;
     FairMesh(field, 0.0, rings, band.strength, 10, scheme, limits, X);
@@ -109,6 +114,8 @@ void TestScheme(const char* name, const GridField& field, const Band& band, doub
     Check(SpringError(rings, X) < 0.5 * before, "fairing regularises", before);
     CheckSmall(OffSurface(field, X), 1e-10, "fairing ends on the surface");
     CheckSmall(apart, agreement * moved, "the schemes agree");
+    if (scheme == FairingProjection::LocalQuadric)
+      CheckSmall(apart, quadric * moved, "the local quadric follows the paper's scheme");
   }
 }
 
@@ -223,7 +230,7 @@ int main()
     const double x = -1.0 + (c + ju) / 6.0, y = -0.9 + (r + jv) / 5.0;
     return Vec3(x, y, 0.1 + 0.2 * x);
   });
-  TestScheme("plane", plane, flat, 1e-12);
+  TestScheme("plane", plane, flat, 1e-12, 1e-12);
 
   const GridField sphere =
     surftrack_test::SampleField([](const Vec3& p) { return p.squaredNorm() - 1.0; }, 24, -1.5, 1.5);
@@ -232,7 +239,12 @@ int main()
     const double lon = (c + ju) * 2.0 * M_PI / 32;
     return Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
   });
-  TestScheme("sphere", sphere, band, 0.05);
+  TestScheme("sphere", sphere, band, 0.05, 1e-9);
+  // The same sphere as a level set of a quartic, which the stencils also reproduce: the local
+  // quadric differs from the field by its third derivatives times the cube of the move.
+  const GridField quartic = surftrack_test::SampleField(
+    [](const Vec3& p) { return p.squaredNorm() * p.squaredNorm() - 1.0; }, 24, -1.5, 1.5);
+  TestScheme("sphere, quartic field", quartic, band, 0.05, 1e-3);
   TestStrainRestLengths(band);
   TestPlanesFromProjection(sphere, band);
   TestBoundFairing(sphere, band);

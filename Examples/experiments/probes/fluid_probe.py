@@ -20,10 +20,11 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
+sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, 'Examples', 'fluids'))
 import fluid  # noqa: E402
-import particle_series  # noqa: E402
+from probe_scene import ProbeScene  # noqa: E402
 
 
 def main():
@@ -34,34 +35,9 @@ def main():
                     help='a vtkSurfaceTracker property (Python literal), e.g. FairingIterations=3')
     ap.add_argument('--quiet', action='store_true', help='the summary line only')
     a = ap.parse_args()
-    from vtkmodules.vtkCommonCore import vtkSMPTools
-    from surfacetracking import vtkSurfaceTracker
-    vtkSMPTools.SetBackend('Sequential')
-    pvd = fluid.TINY_PVD if a.scene == 'tiny' else os.path.join(
-        ROOT, 'out', 'fluids', a.scene, 'particles.pvd')
-    info = fluid.scene_info(pvd)
-    source = particle_series.ParticleSeries(pvd)
-    times = np.array(source.times)
-    if a.until is not None:
-        times = times[times <= a.until + 1e-9]
-    field = fluid.make_field(source, info, 'container')
-    field.UpdateTimeStep(times[0])
-    support = fluid.KERNEL_RADIUS * info['particle_radius']
-    x0 = fluid.numpy_of(source.frame(0).GetPoints().GetData()).astype(np.float64)
-    labels = fluid.labels_of(x0, fluid.LABEL_BANDS.get(a.scene, fluid.LABEL_BAND))
-    n_labels = int(labels.max() - labels.min() + 1)
-
-    def particles(k):
-        return fluid.Particles(source.frame(k), labels, n_labels)
-
+    p = ProbeScene(a.scene, a.until, a.set)
+    tracker, times, support, particles = p.tracker, p.times, p.support, p.particles
     prev = particles(0)
-    tracker = vtkSurfaceTracker()
-    tracker.SetInputConnection(field.GetOutputPort())
-    tracker.SetSurfaceData(fluid.labelled_mesh(field.GetOutput(), prev))
-    for s in a.set:
-        name, value = s.split('=', 1)
-        getattr(tracker, 'Set' + name)(eval(value))
-    tracker.UpdateTimeStep(times[0])
     pts = fluid.numpy_of(tracker.GetOutput().GetPoints().GetData()).astype(np.float64).copy()
     ratios, measured, summary = [], [], []
     for k in range(1, len(times)):

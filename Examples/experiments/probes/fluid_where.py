@@ -20,10 +20,11 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
+sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, 'Examples', 'fluids'))
 import fluid  # noqa: E402
-import particle_series  # noqa: E402
+from probe_scene import ProbeScene  # noqa: E402
 
 FACES = ['x low', 'y low', 'z low (floor)', 'x high', 'y high', 'z high']
 
@@ -45,29 +46,9 @@ def main():
     ap.add_argument('--set', action='append', default=[], metavar='PROPERTY=VALUE',
                     help='a vtkSurfaceTracker property (Python literal)')
     a = ap.parse_args()
-    from vtkmodules.vtkCommonCore import vtkSMPTools
-    from surfacetracking import vtkSurfaceTracker
-    vtkSMPTools.SetBackend('Sequential')
-    pvd = os.path.join(ROOT, 'out', 'fluids', a.scene, 'particles.pvd')
-    info = fluid.scene_info(pvd)
-    source = particle_series.ParticleSeries(pvd)
-    times = np.array(source.times)
-    times = times[times <= a.until + 1e-9]
+    p = ProbeScene(a.scene, a.until, a.set)
+    info, tracker, times, h, field = p.info, p.tracker, p.times, p.h, p.field
     checks = [float(c) for c in a.at.split(',')]
-    field = fluid.make_field(source, info, 'container')
-    field.UpdateTimeStep(times[0])
-    h = min(field.GetOutput().GetSpacing())
-    x0 = fluid.numpy_of(source.frame(0).GetPoints().GetData()).astype(np.float64)
-    labels = fluid.labels_of(x0, fluid.LABEL_BANDS.get(a.scene, fluid.LABEL_BAND))
-    n_labels = int(labels.max() - labels.min() + 1)
-    tracker = vtkSurfaceTracker()
-    tracker.SetInputConnection(field.GetOutputPort())
-    tracker.SetSurfaceData(fluid.labelled_mesh(
-        field.GetOutput(), fluid.Particles(source.frame(0), labels, n_labels)))
-    for s in a.set:
-        name, value = s.split('=', 1)
-        getattr(tracker, 'Set' + name)(eval(value))
-    tracker.UpdateTimeStep(times[0])
     start = tracker.GetOutput()
     sign = fluid.orientation(field.GetOutput(), fluid.numpy_of(
         start.GetPoints().GetData()).astype(np.float64), fluid.triangles(start))
@@ -79,7 +60,7 @@ def main():
         out = tracker.GetOutput()
         pts = fluid.numpy_of(out.GetPoints().GetData()).astype(np.float64)
         carried = fluid.numpy_of(out.GetPointData().GetArray('Label')).astype(np.int64)
-        ref, valid = fluid.Particles(source.frame(k), labels, n_labels).majority_label(pts)
+        ref, valid = p.particles(k).majority_label(pts)
         right = (carried == ref) & valid
         off = np.abs(carried - ref)
         tris = fluid.triangles(out)
@@ -94,6 +75,12 @@ def main():
                   times[k], len(pts), 100 * right[valid].mean(), 100 * np.mean(off[valid] == 1),
                   100 * np.mean(off[valid] >= 2), 100 * folded[valid].mean()))
         line('on a face (< 0.5 cell)', wall < 0.5, valid, right, off, folded)
+        edges = np.sort(np.concatenate([tris[:, [0, 1]], tris[:, [1, 2]], tris[:, [2, 0]]]), axis=1)
+        unique, count = np.unique(edges, axis=0, return_counts=True)
+        rim = np.zeros(len(pts), dtype=bool)
+        rim[unique[count == 1].ravel()] = True
+        line('  of them on the mesh rim', (wall < 0.5) & rim, valid, right, off, folded)
+        line('  of them inside the mesh', (wall < 0.5) & ~rim, valid, right, off, folded)
         line('near a face (0.5-3 cells)', (wall >= 0.5) & (wall < 3), valid, right, off, folded)
         line('free (3 cells or more)', wall >= 3, valid, right, off, folded)
         for f in range(6):
