@@ -267,9 +267,9 @@ void FairThenProject(const GridField& field, double iso, const MeshRings& rings,
 // within `Reach` cells of c (a quarter: the model's error, the third derivatives times the cube
 // of the distance, is an eighth of that at half a cell; on the SPH scenes half a cell let the
 // largest steps grow a little, docs/METHOD.md): each pass takes its tangent plane from grad q
-// and ends with Newton on q (no evaluation of the field). A vertex that leaves the reach, reaches a face of the box,
-// or whose Newton on q does not converge, is projected on the field itself, as EachPass, and its
-// model is centred again there. One projection on the field after the last pass; where it moves
+// and ends with Newton on q (no evaluation of the field). A vertex that leaves the reach,
+// reaches a face of the box, or whose Newton on q does not converge, is projected on the field
+// itself, as EachPass, and its model is centred again there. One projection on the field after the last pass; where it moves
 // the vertex farther than the reach, the vertex keeps its point before fairing.
 constexpr double Reach = 0.25;
 
