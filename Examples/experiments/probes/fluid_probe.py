@@ -18,13 +18,9 @@ import sys
 
 import numpy as np
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(HERE)))
-sys.path.insert(0, HERE)
-sys.path.insert(0, os.path.dirname(HERE))
-sys.path.insert(0, os.path.join(ROOT, 'Examples', 'fluids'))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from probe_scene import ProbeScene  # noqa: E402  (it puts experiment 9's modules on the path)
 import fluid  # noqa: E402
-from probe_scene import ProbeScene  # noqa: E402
 
 
 def main():
